@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(matrvo_sandbox VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks otherwise: the benchmarks and audits are meaningless in Debug.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MATRVO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MATRVO_WERROR "Treat warnings as errors" OFF)
+option(MATRVO_BUILD_FRONTEND "Build the OSMesa/ImGui front end" ON)
+set(MATRVO_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+
+add_library(matrvo_warnings INTERFACE)
+target_compile_options(matrvo_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${MATRVO_WERROR}>:-Werror>)
+if(MATRVO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency comes from a Debian package (see docs/architecture.md).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED CONFIG)
+find_package(box2d 2.4 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+set(MATRVO_ASSETS_DIR "${PROJECT_SOURCE_DIR}/assets")
+set(MATRVO_SHADERS_DIR "${PROJECT_SOURCE_DIR}/shaders")
+
+add_subdirectory(engine)
+add_subdirectory(sandbox)
+
+if(MATRVO_TOP_LEVEL)
+  include(CTest)
+  if(BUILD_TESTING)
+    find_package(GTest REQUIRED CONFIG)
+    find_package(benchmark REQUIRED CONFIG)
+    add_subdirectory(tests)
+  endif()
+endif()

@@ -1,0 +1,28 @@
+# The sandbox executable: CLI subcommands (cli/), and the OSMesa/ImGui front end (render/, ui/).
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(sandbox ${cli_srcs})
+target_include_directories(sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox)
+target_link_libraries(sandbox PRIVATE matrvo_engine CLI11::CLI11 matrvo_warnings)
+target_compile_definitions(sandbox PRIVATE
+  MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
+set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(MATRVO_BUILD_FRONTEND)
+  find_package(SDL2 REQUIRED CONFIG)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  file(GLOB_RECURSE fe_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  if(fe_srcs)
+    # An object library so that the front end can also be linked into its tests; its commands
+    # register themselves with the CLI at static-initialisation time.
+    add_library(matrvo_frontend OBJECT ${fe_srcs})
+    target_include_directories(matrvo_frontend PUBLIC ${PROJECT_SOURCE_DIR}/sandbox)
+    # Never libGL/libOpenGL beside OSMesa: every gl call would silently do nothing.
+    target_compile_definitions(matrvo_frontend PUBLIC GL_GLEXT_PROTOTYPES
+      MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
+    target_link_libraries(matrvo_frontend PUBLIC matrvo_engine CLI11::CLI11 SDL2::SDL2
+      PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB PRIVATE matrvo_warnings)
+    target_link_libraries(sandbox PRIVATE matrvo_frontend)
+  endif()
+endif()

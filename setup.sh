@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# MATRVO Sandbox set-up: installs the missing Debian packages, configures and builds, then runs
+# the requested job.
+#   ./setup.sh run    build, then run the main job on the shipped default (see README)
+#   ./setup.sh test   build, then run every test with ctest
+#   ./setup.sh build  build only
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores), CMAKE_ARGS.
+set -euo pipefail
+cd "$(dirname "$0")"
+mode=${1:-build}
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-$(nproc)}
+
+packages=(cmake g++ ninja-build pkg-config libbox2d-dev libeigen3-dev libcgal-dev libsdl2-dev
+          libimgui-dev libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev
+          nlohmann-json3-dev libstb-dev libcli11-dev fonts-dejavu-core)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup.sh: missing Debian packages; run as root, or install them with:" >&2
+    echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
+cmake --build "$BUILD_DIR" -j "$JOBS"
+
+case "$mode" in
+  build) ;;
+  run)
+    mkdir -p out
+    "$BUILD_DIR"/sandbox ctmat assets/shapes/*.json --svg out/ctmat
+    echo "pictures: out/ctmat/*.svg"
+    ;;
+  test)
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
+    ;;
+  *) echo "usage: ./setup.sh [run|test|build]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,39 @@
+include(GoogleTest)
+# One test executable per layer: tests/<layer>/*.cpp -> test_<layer>.
+set(MATRVO_TEST_DEFS MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}"
+    MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}" MATRVO_SANDBOX_EXE="$<TARGET_FILE:sandbox>"
+    MATRVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+function(matrvo_test layer)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${layer} ${srcs})
+  target_link_libraries(test_${layer} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock matrvo_warnings)
+  target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${layer} PRIVATE ${MATRVO_TEST_DEFS})
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+matrvo_test(geometry matrvo_geometry)
+matrvo_test(shape matrvo_shape)
+matrvo_test(steer matrvo_steer)
+matrvo_test(world matrvo_world)
+matrvo_test(sandbox matrvo_engine nlohmann_json::nlohmann_json)
+if(TARGET test_sandbox)
+  add_dependencies(test_sandbox sandbox)
+endif()
+if(TARGET matrvo_frontend)
+  matrvo_test(frontend matrvo_frontend)
+endif()
+
+# Google Benchmark kernels (not part of ctest: speed is measured, not asserted).
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+if(bench_srcs)
+  add_executable(bench_kernels ${bench_srcs})
+  target_link_libraries(bench_kernels PRIVATE matrvo_engine benchmark::benchmark_main matrvo_warnings)
+  target_compile_definitions(bench_kernels PRIVATE ${MATRVO_TEST_DEFS})
+  set_target_properties(bench_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
