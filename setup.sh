@@ -37,7 +37,7 @@ case "$mode" in
   build) ;;
   run)
     mkdir -p out
-    "$BUILD_DIR"/sandbox ctmat assets/shapes/*.json --svg out/ctmat
+    "$BUILD_DIR"/bin/sandbox ctmat assets/shapes/*.json --svg out/ctmat
     echo "pictures: out/ctmat/*.svg"
     ;;
   test)

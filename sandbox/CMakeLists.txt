@@ -5,7 +5,7 @@ target_include_directories(sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox)
 target_link_libraries(sandbox PRIVATE matrvo_engine CLI11::CLI11 matrvo_warnings)
 target_compile_definitions(sandbox PRIVATE
   MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
-set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(MATRVO_BUILD_FRONTEND)
   find_package(SDL2 REQUIRED CONFIG)
