@@ -1,0 +1,362 @@
+#include "render/scene_renderer.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "render/shader.hpp"
+#include "render/triangulate.hpp"
+
+namespace matrvo::render {
+namespace {
+
+void* offset(std::size_t bytes) { return reinterpret_cast<void*>(static_cast<std::uintptr_t>(bytes)); }
+
+void instanced_float(GLuint loc, int n, std::size_t stride, std::size_t off) {
+    glEnableVertexAttribArray(loc);
+    glVertexAttribPointer(loc, n, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(stride), offset(off));
+    glVertexAttribDivisor(loc, 1);
+}
+void instanced_color(GLuint loc, std::size_t stride, std::size_t off) {
+    glEnableVertexAttribArray(loc);
+    glVertexAttribPointer(loc, 4, GL_UNSIGNED_BYTE, GL_TRUE, static_cast<GLsizei>(stride),
+                          offset(off));
+    glVertexAttribDivisor(loc, 1);
+}
+
+void set_view(GLuint prog, const Camera& cam) {
+    const auto v = cam.clip_transform();
+    glUniform4f(glGetUniformLocation(prog, "u_view"), v[0], v[1], v[2], v[3]);
+}
+
+template <class T>
+void stream(GLuint vbo, const std::vector<T>& data) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(),
+                 GL_STREAM_DRAW);
+}
+
+Rgba fill_for(const AgentView& a) {
+    switch (a.highlight) {
+        case Highlight::exact_contact: return palette::exact_contact;
+        case Highlight::false_positive: return palette::false_positive;
+        default: return a.color;
+    }
+}
+
+Vec2 to_world(const AgentView& a, double cs, double sn, const Vec2& local) {
+    return a.position + rotate(local, cs, sn);
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const std::filesystem::path& dir) {
+    poly_prog_ = load_program(dir, "poly");
+    hull_prog_ = load_program(dir, "hull");
+    ellipse_prog_ = load_program(dir, "ellipse");
+    seg_prog_ = load_program(dir, "segment");
+
+    // Outlines: per-vertex local position + per-instance pose and colour.
+    auto make_poly_vao = [](GLuint& vao, GLuint& vbo, GLuint& pose_vbo) {
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &vbo);
+        glGenBuffers(1, &pose_vbo);
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), offset(0));
+        glBindBuffer(GL_ARRAY_BUFFER, pose_vbo);
+        instanced_float(1, 4, sizeof(PoseInstance), offsetof(PoseInstance, x));
+        instanced_color(2, sizeof(PoseInstance), offsetof(PoseInstance, color));
+    };
+    make_poly_vao(poly_vao_, mesh_vbo_, pose_vbo_);
+    make_poly_vao(obst_vao_, obst_vbo_, obst_pose_vbo_);
+    const PoseInstance identity{0.f, 0.f, 1.f, 0.f, palette::obstacle};
+    glBindBuffer(GL_ARRAY_BUFFER, obst_pose_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(identity), &identity, GL_STATIC_DRAW);
+
+    glGenVertexArrays(1, &hull_vao_);
+    glGenBuffers(1, &hull_vbo_);
+    glBindVertexArray(hull_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, hull_vbo_);
+    instanced_float(0, 3, sizeof(HullInstance), offsetof(HullInstance, c1));
+    instanced_float(1, 3, sizeof(HullInstance), offsetof(HullInstance, c2));
+    instanced_color(2, sizeof(HullInstance), offsetof(HullInstance, fill));
+    instanced_color(3, sizeof(HullInstance), offsetof(HullInstance, stroke));
+
+    glGenVertexArrays(1, &ellipse_vao_);
+    glGenBuffers(1, &ellipse_vbo_);
+    glBindVertexArray(ellipse_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, ellipse_vbo_);
+    instanced_float(0, 4, sizeof(EllipseInstance), offsetof(EllipseInstance, x));
+    instanced_float(1, 1, sizeof(EllipseInstance), offsetof(EllipseInstance, angle));
+    instanced_color(2, sizeof(EllipseInstance), offsetof(EllipseInstance, color));
+
+    glGenVertexArrays(1, &seg_vao_);
+    glGenBuffers(1, &seg_vbo_);
+    glBindVertexArray(seg_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, seg_vbo_);
+    instanced_float(0, 4, sizeof(SegmentInstance), offsetof(SegmentInstance, x0));
+    instanced_float(1, 1, sizeof(SegmentInstance), offsetof(SegmentInstance, width));
+    instanced_color(2, sizeof(SegmentInstance), offsetof(SegmentInstance, color));
+    glBindVertexArray(0);
+}
+
+SceneRenderer::~SceneRenderer() {
+    const GLuint bufs[] = {mesh_vbo_, pose_vbo_, obst_vbo_, obst_pose_vbo_, hull_vbo_,
+                           ellipse_vbo_, seg_vbo_};
+    glDeleteBuffers(7, bufs);
+    const GLuint vaos[] = {poly_vao_, obst_vao_, hull_vao_, ellipse_vao_, seg_vao_};
+    glDeleteVertexArrays(5, vaos);
+    for (GLuint p : {poly_prog_, hull_prog_, ellipse_prog_, seg_prog_}) glDeleteProgram(p);
+}
+
+void SceneRenderer::invalidate_meshes() {
+    mesh_index_.clear();
+    meshes_.clear();
+    mesh_vertices_.clear();
+    meshes_dirty_ = true;
+}
+
+int SceneRenderer::mesh_for(const ShapeModel* shape) {
+    auto it = mesh_index_.find(shape);
+    if (it != mesh_index_.end()) {
+        const MeshRange& m = meshes_[static_cast<std::size_t>(it->second)];
+        // A different model at a recycled address: rebuild everything (rare, and cheap).
+        if (m.outline_size == shape->outline.size() &&
+            (shape->outline.empty() || m.v0 == shape->outline.front()))
+            return it->second;
+        invalidate_meshes();
+    }
+    MeshRange m;
+    m.first = static_cast<int>(mesh_vertices_.size() / 2);
+    m.outline_size = shape->outline.size();
+    if (!shape->outline.empty()) m.v0 = shape->outline.front();
+    for (const auto& t : triangulate(shape->outline))
+        for (int k : t) {
+            mesh_vertices_.push_back(static_cast<float>(shape->outline[static_cast<std::size_t>(k)].x()));
+            mesh_vertices_.push_back(static_cast<float>(shape->outline[static_cast<std::size_t>(k)].y()));
+        }
+    m.count = static_cast<int>(mesh_vertices_.size() / 2) - m.first;
+    meshes_.push_back(m);
+    meshes_dirty_ = true;
+    const int id = static_cast<int>(meshes_.size()) - 1;
+    mesh_index_[shape] = id;
+    return id;
+}
+
+void SceneRenderer::upload_meshes() {
+    if (!meshes_dirty_) return;
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_vertices_.size() * sizeof(float)),
+                 mesh_vertices_.data(), GL_STATIC_DRAW);
+    meshes_dirty_ = false;
+}
+
+void SceneRenderer::update_obstacles(const std::vector<Polygon>& obstacles) {
+    if (obstacles == obstacles_) return;
+    obstacles_ = obstacles;
+    std::vector<float> v;
+    for (const Polygon& p : obstacles)
+        for (const auto& t : triangulate(p))
+            for (int k : t) {
+                v.push_back(static_cast<float>(p[static_cast<std::size_t>(k)].x()));
+                v.push_back(static_cast<float>(p[static_cast<std::size_t>(k)].y()));
+            }
+    obstacle_vertex_count_ = static_cast<int>(v.size() / 2);
+    glBindBuffer(GL_ARRAY_BUFFER, obst_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(),
+                 GL_STATIC_DRAW);
+}
+
+void SceneRenderer::add_segment(const Vec2& a, const Vec2& b, float width, Rgba color) {
+    over_.push_back({static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(b.x()),
+                     static_cast<float>(b.y()), width, color});
+}
+
+void SceneRenderer::add_grid(const Camera& cam) {
+    // Grid spacing: the power of ten (or 5x) that gives lines at least ~40 px apart.
+    double step = std::pow(10.0, std::ceil(std::log10(40.0 / cam.px_per_m)));
+    if (step * cam.px_per_m > 200.0) step *= 0.5;
+    const Vec2 lo = cam.to_world(Vec2(0, cam.height)), hi = cam.to_world(Vec2(cam.width, 0));
+    for (double x = std::floor(lo.x() / step) * step; x <= hi.x(); x += step)
+        under_.push_back({static_cast<float>(x), static_cast<float>(lo.y()), static_cast<float>(x),
+                          static_cast<float>(hi.y()), 1.0f, palette::grid});
+    for (double y = std::floor(lo.y() / step) * step; y <= hi.y(); y += step)
+        under_.push_back({static_cast<float>(lo.x()), static_cast<float>(y), static_cast<float>(hi.x()),
+                          static_cast<float>(y), 1.0f, palette::grid});
+}
+
+void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
+    const Layers& L = scene.layers;
+    const std::size_t n = scene.agents.size();
+    under_.clear();
+    over_.clear();
+    tuples_.clear();
+    rings_.clear();
+    ellipses_.clear();
+    if (L.grid) add_grid(cam);
+
+    if (L.trails && scene.trail_offsets.size() == n + 1) {
+        for (std::size_t k = 0; k < n; ++k)
+            for (int i = scene.trail_offsets[k] + 1; i < scene.trail_offsets[k + 1]; ++i) {
+                const Vec2& a = scene.trail_points[static_cast<std::size_t>(i - 1)];
+                const Vec2& b = scene.trail_points[static_cast<std::size_t>(i)];
+                under_.push_back({static_cast<float>(a.x()), static_cast<float>(a.y()),
+                                  static_cast<float>(b.x()), static_cast<float>(b.y()), 1.5f,
+                                  palette::trail});
+            }
+    }
+
+    // Group agents by mesh (counting sort) so that each shape is one instanced draw.
+    agent_mesh_.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+        agent_mesh_[k] = scene.agents[k].shape ? mesh_for(scene.agents[k].shape) : -1;
+    mesh_count_.assign(meshes_.size(), 0);
+    for (int m : agent_mesh_)
+        if (m >= 0) ++mesh_count_[static_cast<std::size_t>(m)];
+    mesh_base_.assign(meshes_.size() + 1, 0);
+    for (std::size_t m = 0; m < meshes_.size(); ++m) mesh_base_[m + 1] = mesh_base_[m] + mesh_count_[m];
+    poses_.resize(static_cast<std::size_t>(mesh_base_.back()));
+    mesh_count_.assign(meshes_.size(), 0);
+
+    const float dot_r = static_cast<float>(2.0 / cam.px_per_m);
+    for (std::size_t k = 0; k < n; ++k) {
+        const AgentView& a = scene.agents[k];
+        if (!a.shape) continue;
+        const double cs = std::cos(a.heading), sn = std::sin(a.heading);
+        const auto m = static_cast<std::size_t>(agent_mesh_[k]);
+        poses_[static_cast<std::size_t>(mesh_base_[m] + mesh_count_[m]++)] = {
+            static_cast<float>(a.position.x()), static_cast<float>(a.position.y()),
+            static_cast<float>(cs), static_cast<float>(sn), fill_for(a)};
+
+        const auto& circles = a.shape->ctmat.circles;
+        for (const TupleIndex& t : a.shape->ctmat.tuples) {
+            if (t.i < 0 || t.j < 0 || static_cast<std::size_t>(std::max(t.i, t.j)) >= circles.size())
+                continue;
+            const Circle& ci = circles[static_cast<std::size_t>(t.i)];
+            const Circle& cj = circles[static_cast<std::size_t>(t.j)];
+            const Vec2 wi = to_world(a, cs, sn, ci.c), wj = to_world(a, cs, sn, cj.c);
+            if (L.tuples)
+                tuples_.push_back({{static_cast<float>(wi.x()), static_cast<float>(wi.y()),
+                                    static_cast<float>(ci.r)},
+                                   {static_cast<float>(wj.x()), static_cast<float>(wj.y()),
+                                    static_cast<float>(cj.r)},
+                                   palette::tuple_fill, palette::tuple_stroke});
+            if (L.medial_axis && t.i != t.j) add_segment(wi, wj, 1.5f, palette::medial_axis);
+        }
+        if (L.medial_axis)
+            for (const Circle& c : circles) {
+                const Vec2 w = to_world(a, cs, sn, c.c);
+                const float p[3] = {static_cast<float>(w.x()), static_cast<float>(w.y()), dot_r};
+                rings_.push_back({{p[0], p[1], p[2]}, {p[0], p[1], p[2]}, palette::medial_axis, 0u});
+            }
+        if (L.discs) {
+            const Vec2 w = to_world(a, cs, sn, a.shape->disc.c);
+            const float p[3] = {static_cast<float>(w.x()), static_cast<float>(w.y()),
+                                static_cast<float>(a.shape->disc.r)};
+            rings_.push_back({{p[0], p[1], p[2]}, {p[0], p[1], p[2]}, 0u, palette::disc});
+        }
+        if (L.ellipses) {
+            const Ellipse& e = a.shape->ellipse;
+            const Vec2 w = to_world(a, cs, sn, e.c);
+            ellipses_.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()),
+                                 static_cast<float>(e.a), static_cast<float>(e.b),
+                                 static_cast<float>(e.angle + a.heading), palette::ellipse});
+        }
+        if (L.velocities && a.velocity.squaredNorm() > 1e-12)
+            add_segment(a.position, a.position + a.velocity, 1.5f, palette::velocity);
+        if (L.goals && a.has_goal) {
+            const double s = 5.0 / cam.px_per_m;
+            add_segment(a.goal - Vec2(s, s), a.goal + Vec2(s, s), 1.5f, palette::goal);
+            add_segment(a.goal - Vec2(s, -s), a.goal + Vec2(s, -s), 1.5f, palette::goal);
+        }
+        if (a.selected) {
+            const Polygon& o = a.shape->outline;
+            for (std::size_t i = 0; i < o.size(); ++i)
+                add_segment(to_world(a, cs, sn, o[i]), to_world(a, cs, sn, o[(i + 1) % o.size()]),
+                            2.5f, palette::selection);
+            if (a.has_goal) add_segment(a.position, a.goal, 1.0f, palette::selection);
+        }
+    }
+}
+
+void SceneRenderer::draw_polys(const Camera& cam) {
+    glUseProgram(poly_prog_);
+    set_view(poly_prog_, cam);
+    if (obstacle_vertex_count_ > 0) {
+        glBindVertexArray(obst_vao_);
+        glDrawArraysInstanced(GL_TRIANGLES, 0, obstacle_vertex_count_, 1);
+    }
+    if (poses_.empty() || !draw_outlines_) return;
+    glBindVertexArray(poly_vao_);
+    stream(pose_vbo_, poses_);
+    for (std::size_t m = 0; m < meshes_.size(); ++m) {
+        const int count = mesh_base_[m + 1] - mesh_base_[m];
+        if (count == 0 || meshes_[m].count == 0) continue;
+        glDrawArraysInstancedBaseInstance(GL_TRIANGLES, meshes_[m].first, meshes_[m].count, count,
+                                          static_cast<GLuint>(mesh_base_[m]));
+    }
+}
+
+void SceneRenderer::draw_hulls(const std::vector<HullInstance>& hulls, const Camera& cam,
+                               float stroke_px) {
+    if (hulls.empty()) return;
+    glUseProgram(hull_prog_);
+    set_view(hull_prog_, cam);
+    glUniform1f(glGetUniformLocation(hull_prog_, "u_px_per_m"), static_cast<float>(cam.px_per_m));
+    glUniform1f(glGetUniformLocation(hull_prog_, "u_stroke_px"), stroke_px);
+    glBindVertexArray(hull_vao_);
+    stream(hull_vbo_, hulls);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(hulls.size()));
+}
+
+void SceneRenderer::draw_ellipses(const Camera& cam) {
+    if (ellipses_.empty()) return;
+    glUseProgram(ellipse_prog_);
+    set_view(ellipse_prog_, cam);
+    glUniform1f(glGetUniformLocation(ellipse_prog_, "u_px_per_m"), static_cast<float>(cam.px_per_m));
+    glUniform1f(glGetUniformLocation(ellipse_prog_, "u_stroke_px"), 1.5f);
+    glBindVertexArray(ellipse_vao_);
+    stream(ellipse_vbo_, ellipses_);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(ellipses_.size()));
+}
+
+void SceneRenderer::draw_segments(const std::vector<SegmentInstance>& segs, const Camera& cam) {
+    if (segs.empty()) return;
+    glUseProgram(seg_prog_);
+    set_view(seg_prog_, cam);
+    glUniform2f(glGetUniformLocation(seg_prog_, "u_viewport"), static_cast<float>(cam.width),
+                static_cast<float>(cam.height));
+    glBindVertexArray(seg_vao_);
+    stream(seg_vbo_, segs);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(segs.size()));
+}
+
+void SceneRenderer::render(const SceneView& scene, const Camera& cam) {
+    glViewport(0, 0, cam.width, cam.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    const Rgba bg = scene.background;
+    glClearColor((bg & 0xff) / 255.f, (bg >> 8 & 0xff) / 255.f, (bg >> 16 & 0xff) / 255.f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    draw_outlines_ = scene.layers.outlines;
+    update_obstacles(scene.obstacles);
+    build_instances(scene, cam);
+    upload_meshes();
+    draw_segments(under_, cam);
+    draw_polys(cam);
+    draw_hulls(tuples_, cam, 1.0f);
+    draw_hulls(rings_, cam, 1.5f);
+    draw_ellipses(cam);
+    draw_segments(over_, cam);
+    glBindVertexArray(0);
+}
+
+}  // namespace matrvo::render
