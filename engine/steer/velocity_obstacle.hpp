@@ -1,0 +1,58 @@
+#pragma once
+// Velocity obstacles of circle hulls and the ORCA-style half-planes built from them (paper
+// Sec. 4.2-4.3). M = B (+) (-A) in relative coordinates (B's position relative to A).
+// VO^tau = {v | exists t in (0, tau] : t v in M} = union over s >= 1/tau of s M: for convex M not
+// containing the origin it is convex, bounded by two legs (tangent rays from the origin) and the
+// front face (the part of the boundary of M / tau visible from the origin).
+#include "geometry/circle_hull.hpp"
+#include "steer/half_plane.hpp"
+
+namespace matrvo {
+
+// Nearest point of the boundary of the VO (or, when overlapping, of M / dt) to the relative
+// velocity v = v_A - v_B.
+struct VoNearest {
+    Vec2 u = Vec2::Zero();        // nearest - v
+    Vec2 normal = Vec2::UnitX();  // outward normal of the VO boundary at the nearest point
+    bool overlapping = false;     // 0 in M: the collision case, horizon dt (as in ORCA)
+    bool inside = false;          // v in VO (a collision within the horizon if nothing changes)
+};
+
+// tau > 0 is the horizon, dt > 0 the time step used when the shapes already overlap.
+VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt);
+
+// Half-plane for A: through v_A + share * u, permitted side {v : (v - point) . normal >= 0}.
+HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share);
+
+// Responsibility split of ORCA generalised to weights: A takes w_a / (w_a + w_b) of the change.
+double responsibility_share(double w_a, double w_b);
+
+struct VoQuery {
+    Vec2 v_a = Vec2::Zero();
+    Vec2 v_b = Vec2::Zero();
+    double tau = 5.0;    // horizon (s)
+    double dt = 0.1;     // time step (s), horizon of the collision case
+    double share = 0.5;  // responsibility of A (1 for static obstacles)
+};
+
+// Disc agents (ORCA).
+HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q);
+// Tuple agents (MATRVO): A = hull(a0, a1), B = hull(b0, b1) in world coordinates; a one-circle
+// tuple passes the same circle twice.
+HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
+                                const Circle& b1, const VoQuery& q);
+// Any M = B (+) (-A) already built (ERVO tables, larger hulls).
+HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q);
+// A static obstacle edge p-q against tuple A: full responsibility, obstacle at rest; tau is the
+// obstacle horizon.
+HalfPlane obstacle_segment_half_plane(const Circle& a0, const Circle& a1, const Vec2& p,
+                                      const Vec2& q, const Vec2& v_a, double tau, double dt);
+
+// Disc containing the tuple hull(c0, c1).
+Circle tuple_bounding_disc(const Circle& c0, const Circle& c1);
+// Conservative skip test: two shapes inside discs a and b whose relative speed never exceeds
+// max_relative_speed cannot touch within tau when the discs' gap exceeds max_relative_speed * tau.
+// Returns false only in that provable case.
+bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed, double tau);
+
+}  // namespace matrvo
