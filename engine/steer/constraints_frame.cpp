@@ -1,0 +1,37 @@
+#include "steer/constraints_frame.hpp"
+
+#include <algorithm>
+
+#include "geometry/ellipse_polygon.hpp"
+#include "steer/velocity_obstacle.hpp"
+
+namespace matrvo {
+
+ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices) {
+    ShapeKind k;
+    const ShapeModel& m = *model;
+    k.model = std::move(model);
+    for (const TupleIndex& t : m.ctmat.tuples) {
+        const Circle& c0 = m.ctmat.circles[static_cast<std::size_t>(t.i)];
+        const Circle& c1 = m.ctmat.circles[static_cast<std::size_t>(t.j)];
+        k.tuple_c0.push_back(c0);
+        k.tuple_c1.push_back(c1);
+        k.tuple_bound.push_back(tuple_bounding_disc(c0, c1));
+    }
+    k.ellipse_polygon = circumscribed_polygon(m.ellipse, ellipse_vertices);
+    // One extent for every method: the disc around the minimum enclosing disc's centre that
+    // contains every representation, so the neighbour sets are identical across methods.
+    const Vec2 c = m.disc.c;
+    double r = m.disc.r;
+    for (const Vec2& v : m.outline) r = std::max(r, (v - c).norm());
+    for (const Circle& b : k.tuple_bound) r = std::max(r, (b.c - c).norm() + b.r);
+    for (const Vec2& v : k.ellipse_polygon) r = std::max(r, (v - c).norm());
+    k.bound = Circle{c, r};
+    return k;
+}
+
+double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
+    return std::max(f.max_speed[a], f.vel[a].norm()) + std::max(f.max_speed[b], f.vel[b].norm());
+}
+
+}  // namespace matrvo
