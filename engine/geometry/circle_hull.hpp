@@ -38,6 +38,18 @@ BoundaryPoint nearest_boundary_point(const CircleHullView& hull, const Vec2& p);
 // Signed distance from p to the hull (negative inside).
 double signed_distance(const CircleHullView& hull, const Vec2& p);
 
+// A number in [0, 4) that increases with the counter-clockwise angle from unit vector `from` to
+// `to` (0 when equal). Cheaper than atan2 and exact enough to order normals.
+inline double ccw_pseudo_angle(const Vec2& from, const Vec2& to) {
+    const double x = from.dot(to);
+    const double y = cross(from, to);
+    if (y >= 0.0) return x >= 0.0 ? (y == 0.0 && x >= 0.0 ? 0.0 : y / (x + y)) : 1.0 - x / (y - x);
+    return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+}
+
+// True when unit vector d lies in the counter-clockwise normal interval from a to b.
+bool in_normal_interval(const Vec2& d, const Vec2& a, const Vec2& b);
+
 // Outward normal of the outer tangent segment going counter-clockwise from circle a to circle b.
 // Requires |a.c - b.c| > |a.r - b.r| (neither circle inside the other).
 Vec2 outer_tangent_normal(const Circle& a, const Circle& b);

@@ -1,6 +1,119 @@
 #include "geometry/minkowski.hpp"
 
+#include <array>
+#include <limits>
+
 namespace matrvo {
-bool minkowski_difference(const CircleHullView&, const CircleHullView&, CircleHull& out) { out.clear(); return false; }
-void tuple_minkowski_difference(const Circle&, const Circle&, const Circle&, const Circle&, TupleSum& out) { out.clear(); }
+
+namespace {
+
+constexpr double kTie = 1e-12;  // pseudo-angle tie: parallel edges of A and B make one edge
+
+// Pseudo-angles of `count` cyclic edge normals (starting with `first`) measured from `ref`, made
+// monotone: the true angles increase, but an edge normal equal to `ref` may come out as ~0 or ~4.
+template <typename NormalAt>
+void edge_angles(const Vec2& ref, int count, NormalAt normal_at, double* out) {
+    for (int t = 0; t < count; ++t) out[t] = ccw_pseudo_angle(ref, normal_at(t));
+    for (int t = 1; t < count; ++t) {
+        if (out[t] >= out[t - 1]) continue;
+        if (t == 1 && (count > 2 || 4.0 - out[0] < out[1])) {
+            out[0] = 0.0;  // the first edge sits on ref and wrapped to ~4
+        } else if (t == count - 1) {
+            out[t] = 4.0;  // the last edge sits on ref and wrapped to ~0
+        } else {
+            out[t] = out[t - 1];
+        }
+    }
+}
+
+// Merge of the normal sequences of B and -A. Both have at least two circles. Writes at most
+// nb + na circles; returns the count, or -1 if cap is too small.
+int merge(const CircleHullView& b, const CircleHullView& a, Circle* oc, Vec2* on, int cap) {
+    const int nb = b.size, na = a.size;
+    // Reference direction: the incoming normal of B's circle 0, so B's edges run from angle
+    // (0, 4] with the last edge exactly at 4 (back to the reference).
+    const Vec2 ref = b.normal[nb - 1];
+    // -A's circle supporting ref: max of (-a_i) . ref + r_i.
+    int i0 = 0;
+    double best = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < na; ++i) {
+        const double h = -a.circle[i].c.dot(ref) + a.circle[i].r;
+        if (h > best) {
+            best = h;
+            i0 = i;
+        }
+    }
+    constexpr int kMax = 2 * kCircleHullCapacity;
+    std::array<double, kMax> ab{}, aa{};
+    if (nb > kMax || na > kMax) return -1;
+    edge_angles(ref, nb, [&](int t) { return b.normal[t]; }, ab.data());
+    ab[nb - 1] = 4.0;
+    edge_angles(ref, na, [&](int t) { return Vec2(-a.normal[(i0 + t) % na]); }, aa.data());
+    int jb = 0, ia = 0, n = 0;
+    while (jb < nb || ia < na) {
+        const double tb = jb < nb ? ab[jb] : std::numeric_limits<double>::infinity();
+        const double ta = ia < na ? aa[ia] : std::numeric_limits<double>::infinity();
+        if (n == cap) return -1;
+        const Circle& cb = b.circle[jb % nb];
+        const Circle& ca = a.circle[(i0 + ia) % na];
+        oc[n] = Circle{cb.c - ca.c, cb.r + ca.r};
+        if (tb <= ta + kTie && ta <= tb + kTie) {
+            on[n] = b.normal[jb % nb];
+            ++jb;
+            ++ia;
+        } else if (tb < ta) {
+            on[n] = b.normal[jb % nb];
+            ++jb;
+        } else {
+            on[n] = -a.normal[(i0 + ia) % na];
+            ++ia;
+        }
+        ++n;
+    }
+    return n;
+}
+
+// One of the two is a single circle: the sum is the other translated and inflated.
+template <typename Out>
+bool shifted(const CircleHullView& b, const CircleHullView& a, Out& out) {
+    out.clear();
+    if (b.size + a.size - 1 > out.kCapacity) return false;
+    if (a.size == 1) {
+        for (int j = 0; j < b.size; ++j)
+            out.push(Circle{b.circle[j].c - a.circle[0].c, b.circle[j].r + a.circle[0].r}, b.normal[j]);
+    } else {
+        for (int i = 0; i < a.size; ++i)
+            out.push(Circle{b.circle[0].c - a.circle[i].c, b.circle[0].r + a.circle[i].r},
+                     Vec2(-a.normal[i]));
+    }
+    return true;
+}
+
+template <typename Out>
+bool difference(const CircleHullView& b, const CircleHullView& a, Out& out) {
+    out.clear();
+    if (b.size == 0 || a.size == 0) return false;
+    if (b.size == 1 || a.size == 1) return shifted(b, a, out);
+    std::array<Circle, Out::kCapacity> oc;
+    std::array<Vec2, Out::kCapacity> on;
+    const int n = merge(b, a, oc.data(), on.data(), Out::kCapacity);
+    if (n < 0) return false;
+    for (int k = 0; k < n; ++k) out.push(oc[k], on[k]);
+    return true;
+}
+
+}  // namespace
+
+bool minkowski_difference(const CircleHullView& b, const CircleHullView& a, CircleHull& out) {
+    return difference(b, a, out);
+}
+
+void tuple_minkowski_difference(const Circle& b0, const Circle& b1, const Circle& a0,
+                                const Circle& a1, TupleSum& out) {
+    TupleHull hb, ha;
+    tuple_hull(b0, b1, hb);
+    tuple_hull(a0, a1, ha);
+    difference(hb.view(), ha.view(), out);
+}
+
 }  // namespace matrvo

@@ -1,13 +1,169 @@
 #include "steer/velocity_obstacle.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/minkowski.hpp"
+
 namespace matrvo {
-VoNearest vo_nearest(const CircleHullView&, const Vec2&, double, double) { return {}; }
-HalfPlane half_plane_from(const Vec2& v_a, const VoNearest&, double) { return {v_a, Vec2::UnitX()}; }
-double responsibility_share(double w_a, double w_b) { return w_a / (w_a + w_b); }
-HalfPlane disc_pair_half_plane(const Circle&, const Circle&, const VoQuery& q) { return {q.v_a, Vec2::UnitX()}; }
-HalfPlane tuple_pair_half_plane(const Circle&, const Circle&, const Circle&, const Circle&, const VoQuery& q) { return {q.v_a, Vec2::UnitX()}; }
-HalfPlane hull_half_plane(const CircleHullView&, const VoQuery& q) { return {q.v_a, Vec2::UnitX()}; }
-HalfPlane obstacle_segment_half_plane(const Circle&, const Circle&, const Vec2&, const Vec2&, const Vec2& v_a, double, double) { return {v_a, Vec2::UnitX()}; }
-Circle tuple_bounding_disc(const Circle& c0, const Circle&) { return c0; }
-bool can_meet(const Circle&, const Circle&, double, double) { return true; }
+
+namespace {
+
+// Tangent legs of the cone from the origin around M (paper Sec. 4.3). For circle k at distance
+// |c| > r, the tangent directions are (L c +- r perp(c)) / |c|^2 with L = sqrt(|c|^2 - r^2).
+// When the origin is outside the convex M all directions lie in one open half-plane, so "most
+// counter-clockwise" is a total order and the extreme ones are M's legs.
+struct Legs {
+    Vec2 left_dir, right_dir;   // unit directions
+    double left_len, right_len; // distance from the origin to the tangent points
+};
+
+bool cone_legs(const CircleHullView& m, Legs& legs) {
+    bool first = true;
+    for (int k = 0; k < m.size; ++k) {
+        const Vec2& c = m.circle[k].c;
+        const double r = m.circle[k].r;
+        const double d2 = c.squaredNorm();
+        const double l2 = d2 - r * r;
+        if (!(l2 > 0.0)) return false;  // the origin is inside circle k
+        const double len = std::sqrt(l2);
+        const Vec2 left = (len * c + r * perp(c)) / d2;
+        const Vec2 right = (len * c - r * perp(c)) / d2;
+        if (first || cross(legs.left_dir, left) > 0.0) {
+            legs.left_dir = left;
+            legs.left_len = len;
+        }
+        if (first || cross(legs.right_dir, right) < 0.0) {
+            legs.right_dir = right;
+            legs.right_len = len;
+        }
+        first = false;
+    }
+    // Verify: every circle lies right of the left leg and left of the right leg, and the cone is
+    // narrower than pi. This fails whenever the origin is inside M (no line through it separates).
+    double scale = 0.0;
+    for (int k = 0; k < m.size; ++k) scale = std::max(scale, m.circle[k].c.norm() + m.circle[k].r);
+    const double tol = 1e-12 * scale;
+    const Vec2 nl = perp(legs.left_dir), nr = -perp(legs.right_dir);
+    if (m.support(nl) > tol || m.support(nr) > tol) return false;
+    return cross(legs.right_dir, legs.left_dir) > 0.0 || m.size == 0;
+}
+
+struct Best {
+    double d2 = std::numeric_limits<double>::infinity();
+    Vec2 q = Vec2::Zero();
+    Vec2 n = Vec2::UnitX();
+};
+
+inline void take(Best& b, const Vec2& p, const Vec2& q, const Vec2& n) {
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < b.d2) b = {d2, q, n};
+}
+
+// Nearest point of the boundary of tau VO = union over s >= 1 of s M to p (all in M's scale).
+Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
+    Best best;
+    // Legs: rays from the tangent points outward.
+    const double sl = std::max(p.dot(legs.left_dir), legs.left_len);
+    take(best, p, sl * legs.left_dir, perp(legs.left_dir));
+    const double sr = std::max(p.dot(legs.right_dir), legs.right_len);
+    take(best, p, sr * legs.right_dir, -perp(legs.right_dir));
+    // Front face: the visible boundary of M (outward normal n with h(n) < 0). An arc's visible
+    // part ends at a tangent point (a leg's start) or at a segment end, both candidates already.
+    for (int k = 0; k < m.size; ++k) {
+        const Circle& c = m.circle[k];
+        const Vec2 d = p - c.c;
+        const double len = d.norm();
+        if (len > 0.0) {
+            const Vec2 dir = d / len;
+            const bool owned = m.size == 1 ||
+                               in_normal_interval(dir, m.normal[(k + m.size - 1) % m.size], m.normal[k]);
+            if (owned && c.c.dot(dir) + c.r < 0.0) take(best, p, c.c + c.r * dir, dir);
+        }
+        if (m.size == 1) break;
+        const Vec2& n = m.normal[k];
+        if (c.c.dot(n) + c.r >= 0.0) continue;  // segment not visible from the origin
+        const Circle& c2 = m.circle[(k + 1) % m.size];
+        const Vec2 a = c.c + c.r * n;
+        const Vec2 ab = c2.c + c2.r * n - a;
+        const double l2 = ab.squaredNorm();
+        const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        take(best, p, a + t * ab, n);
+    }
+    return best;
+}
+
+}  // namespace
+
+VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt) {
+    VoNearest r;
+    Legs legs{};
+    if (m.size == 0) return r;
+    if (!cone_legs(m, legs)) {
+        // Already overlapping (0 in M): as ORCA, leave M / dt, i.e. separate within one step.
+        r.overlapping = true;
+        const BoundaryPoint b = nearest_boundary_point(m, v * dt);
+        r.u = b.point / dt - v;
+        r.normal = b.normal;
+        r.inside = b.inside;
+        return r;
+    }
+    // Work in M's scale: tau VO is the union of s M for s >= 1, and v maps to v tau.
+    const Vec2 p = v * tau;
+    const Best b = nearest_on_cone(m, legs, p);
+    r.u = b.q / tau - v;
+    r.normal = b.n;
+    r.inside = (p - b.q).dot(b.n) <= 0.0;
+    return r;
+}
+
+HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share) {
+    // Permitted: (v - point) . n >= 0, i.e. the left side of direction = n rotated by -90 deg.
+    return HalfPlane{v_a + share * r.u, Vec2(r.normal.y(), -r.normal.x())};
+}
+
+double responsibility_share(double w_a, double w_b) {
+    const double s = w_a + w_b;
+    return s > 0.0 ? w_a / s : 0.5;
+}
+
+HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
+    return half_plane_from(q.v_a, vo_nearest(m, q.v_a - q.v_b, q.tau, q.dt), q.share);
+}
+
+HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
+    const Circle c{b.c - a.c, a.r + b.r};
+    const Vec2 n = Vec2::UnitX();
+    return hull_half_plane(CircleHullView{&c, &n, 1}, q);
+}
+
+HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
+                                const Circle& b1, const VoQuery& q) {
+    TupleSum m;
+    tuple_minkowski_difference(b0, b1, a0, a1, m);
+    return hull_half_plane(m.view(), q);
+}
+
+HalfPlane obstacle_segment_half_plane(const Circle& a0, const Circle& a1, const Vec2& p,
+                                      const Vec2& q, const Vec2& v_a, double tau, double dt) {
+    TupleSum m;
+    tuple_minkowski_difference(Circle{p, 0.0}, Circle{q, 0.0}, a0, a1, m);
+    return hull_half_plane(m.view(), VoQuery{v_a, Vec2::Zero(), tau, dt, 1.0});
+}
+
+Circle tuple_bounding_disc(const Circle& c0, const Circle& c1) {
+    const Vec2 d = c1.c - c0.c;
+    const double len = d.norm();
+    if (len + c1.r <= c0.r) return c0;
+    if (len + c0.r <= c1.r) return c1;
+    const double radius = 0.5 * (len + c0.r + c1.r);
+    return Circle{c0.c + (radius - c0.r) / len * d, radius};
+}
+
+bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed, double tau) {
+    const double gap = (bound_b.c - bound_a.c).norm() - bound_a.r - bound_b.r;
+    return !(gap > max_relative_speed * tau);
+}
+
 }  // namespace matrvo
