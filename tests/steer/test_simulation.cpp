@@ -1,0 +1,164 @@
+// Simulation API: handles, validation, goals and preferred velocities, compute/integrate split.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "test_simulation_util.hpp"
+
+namespace matrvo {
+namespace {
+
+using test::shape;
+
+AgentDef pedestrian_at(const Vec2& p, std::optional<Vec2> goal = std::nullopt) {
+    AgentDef d;
+    d.shape = shape("pedestrian");
+    d.position = p;
+    d.goal = goal;
+    return d;
+}
+
+TEST(SimulationHandles, StaleIdAfterRemoveIsRejected) {
+    Simulation sim;
+    const AgentId a = sim.add_agent(pedestrian_at(Vec2(0, 0)));
+    const AgentId b = sim.add_agent(pedestrian_at(Vec2(5, 0)));
+    EXPECT_TRUE(sim.valid(a));
+    EXPECT_FALSE(a.is_null());
+    sim.remove_agent(a);
+    EXPECT_FALSE(sim.valid(a));
+    EXPECT_THROW(sim.position(a), std::invalid_argument);
+    EXPECT_THROW(sim.remove_agent(a), std::invalid_argument);
+    EXPECT_THROW(sim.set_state(a, Vec2(0, 0), 0, Vec2(0, 0)), std::invalid_argument);
+    // The slot is reused with a new generation: the old id stays stale.
+    const AgentId c = sim.add_agent(pedestrian_at(Vec2(9, 0)));
+    EXPECT_EQ(c.index, a.index);
+    EXPECT_NE(c.generation, a.generation);
+    EXPECT_FALSE(sim.valid(a));
+    EXPECT_TRUE(sim.valid(c));
+    EXPECT_EQ(sim.position(c), Vec2(9, 0));
+    EXPECT_EQ(sim.agent_count(), 2u);
+    EXPECT_EQ(sim.agents(), (std::vector<AgentId>{c, b}));
+    EXPECT_THROW(sim.position(AgentId{}), std::invalid_argument);
+    EXPECT_THROW(sim.position(AgentId{99, 1}), std::invalid_argument);
+}
+
+TEST(SimulationHandles, ObstacleIds) {
+    Simulation sim;
+    const ObstacleId o = sim.add_obstacle({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)});
+    EXPECT_TRUE(sim.valid(o));
+    EXPECT_EQ(sim.obstacle(o).size(), 3u);
+    sim.remove_obstacle(o);
+    EXPECT_FALSE(sim.valid(o));
+    EXPECT_THROW(sim.obstacle(o), std::invalid_argument);
+    EXPECT_THROW(sim.add_obstacle({Vec2(0, 0), Vec2(1, 0)}), std::invalid_argument);
+    EXPECT_THROW(sim.add_obstacle({Vec2(0, 0), Vec2(NAN, 0), Vec2(1, 1)}), std::invalid_argument);
+}
+
+TEST(SimulationValidation, BadDefinitionsAndParamsThrow) {
+    Simulation sim;
+    AgentDef d = pedestrian_at(Vec2(0, 0));
+    d.shape.reset();
+    EXPECT_THROW(sim.add_agent(d), std::invalid_argument);
+    d = pedestrian_at(Vec2(NAN, 0));
+    EXPECT_THROW(sim.add_agent(d), std::invalid_argument);
+    d = pedestrian_at(Vec2(0, 0));
+    d.max_speed = 0;
+    EXPECT_THROW(sim.add_agent(d), std::invalid_argument);
+    d = pedestrian_at(Vec2(0, 0));
+    d.responsibility = 0;
+    EXPECT_THROW(sim.add_agent(d), std::invalid_argument);
+    SimParams p;
+    p.threads = 0;
+    EXPECT_THROW(sim.set_params(p), std::invalid_argument);
+    p = SimParams{};
+    p.tau = -1;
+    EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    EXPECT_THROW(sim.step(0.0), std::invalid_argument);
+    EXPECT_EQ(sim.agent_count(), 0u);
+}
+
+TEST(SimulationGoals, PreferredVelocityPointsAtGoalAndBrakes) {
+    Simulation sim;
+    AgentDef d = pedestrian_at(Vec2(0, 0), Vec2(10, 0));
+    d.pref_speed = 1.5;
+    d.brake_decel = 1.0;
+    const AgentId a = sim.add_agent(d);
+    sim.compute_velocities(0.1);
+    EXPECT_NEAR(sim.preferred_velocity(a).x(), 1.5, 1e-12);
+    EXPECT_NEAR(sim.preferred_velocity(a).y(), 0.0, 1e-12);
+    // Alone, the new velocity is the preferred one.
+    EXPECT_NEAR((sim.new_velocity(a) - sim.preferred_velocity(a)).norm(), 0.0, 1e-9);
+    // 0.5 m before the goal: braking at 1 m/s^2 allows sqrt(2 * 1 * 0.5) = 1 m/s.
+    sim.set_state(a, Vec2(9.5, 0), 0, Vec2(1.5, 0));
+    sim.compute_velocities(0.1);
+    EXPECT_NEAR(sim.preferred_velocity(a).x(), 1.0, 1e-12);
+    // The last step never overshoots: 0.05 m away at dt 0.1 s -> 0.5 m/s.
+    sim.set_state(a, Vec2(9.95, 0), 0, Vec2(0.3, 0));
+    sim.compute_velocities(0.1);
+    EXPECT_NEAR(sim.preferred_velocity(a).x(), std::min(0.5, std::sqrt(0.1)), 1e-12);
+    EXPECT_TRUE(sim.reached_goal(a));  // within goal_radius 0.5
+    sim.set_preferred_velocity(a, Vec2(0, -1));
+    sim.compute_velocities(0.1);
+    EXPECT_EQ(sim.preferred_velocity(a), Vec2(0, -1));
+}
+
+TEST(SimulationGoals, LoneAgentReachesGoalAndStops) {
+    Simulation sim;
+    const AgentId a = sim.add_agent(pedestrian_at(Vec2(0, 0), Vec2(3, 4)));
+    for (int i = 0; i < 200; ++i) sim.step(0.1);
+    EXPECT_TRUE(sim.reached_goal(a));
+    EXPECT_LT((sim.position(a) - Vec2(3, 4)).norm(), 1e-6);
+    EXPECT_LT(sim.velocity(a).norm(), 1e-6);
+    EXPECT_NEAR(sim.time(), 20.0, 1e-9);
+}
+
+TEST(SimulationStepping, ComputeDoesNotMoveIntegrateDoes) {
+    Simulation sim;
+    const AgentId a = sim.add_agent(pedestrian_at(Vec2(0, 0), Vec2(10, 0)));
+    sim.compute_velocities(0.1);
+    EXPECT_EQ(sim.position(a), Vec2(0, 0));
+    const Vec2 v = sim.new_velocity(a);
+    sim.integrate(0.1);
+    EXPECT_EQ(sim.position(a), v * 0.1);
+    EXPECT_EQ(sim.velocity(a), v);
+}
+
+TEST(SimulationHeading, VelocityPolicyTurnsAtMostMaxTurnRate) {
+    Simulation sim;
+    AgentDef d;
+    d.shape = shape("sedan");
+    d.goal = Vec2(0, 50);  // straight left of the car
+    d.heading_policy = HeadingPolicy::velocity;
+    d.max_turn_rate = 0.5;
+    const AgentId a = sim.add_agent(d);
+    sim.step(0.1);
+    EXPECT_NEAR(sim.heading(a), 0.05, 1e-12);
+    for (int i = 0; i < 100; ++i) sim.step(0.1);
+    EXPECT_NEAR(sim.heading(a), M_PI / 2, 1e-9);
+    // Fixed policy: the heading never changes.
+    d.heading_policy = HeadingPolicy::fixed;
+    d.position = Vec2(100, 0);
+    d.goal = Vec2(100, 50);
+    const AgentId b = sim.add_agent(d);
+    for (int i = 0; i < 10; ++i) sim.step(0.1);
+    EXPECT_EQ(sim.heading(b), 0.0);
+}
+
+TEST(SimulationNeighbours, NearestFirstAndCapped) {
+    SimParams p;
+    p.max_neighbours = 2;
+    p.neighbour_dist = 5.0;
+    Simulation sim(p);
+    const AgentId a = sim.add_agent(pedestrian_at(Vec2(0, 0)));
+    const AgentId b = sim.add_agent(pedestrian_at(Vec2(3, 0)));
+    const AgentId c = sim.add_agent(pedestrian_at(Vec2(0, 2)));
+    sim.add_agent(pedestrian_at(Vec2(-4, 0)));
+    sim.add_agent(pedestrian_at(Vec2(50, 0)));
+    sim.compute_velocities(0.1);
+    EXPECT_EQ(sim.neighbours(a), (std::vector<AgentId>{c, b}));
+    EXPECT_EQ(sim.stats().agents, 5u);
+}
+
+}  // namespace
+}  // namespace matrvo
