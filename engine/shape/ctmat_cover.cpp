@@ -1,0 +1,246 @@
+#include "shape/ctmat_cover.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace matrvo {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Weight of the paper's energy E (Eq. 2) against the area objective: small, so that it only
+// breaks ties in favour of staying close to the medial circle.
+constexpr double kEnergyWeight = 0.01;
+// Web: rings x rays per level, levels of refinement and the shrink factor between levels.
+constexpr int kRings = 3;
+constexpr int kRays = 12;
+constexpr int kLevels = 6;
+constexpr double kShrink = 3.0;
+// Repair puts uncovered pieces this far (relative to the shape size) inside their tuple.
+constexpr double kMargin = 1e-10;
+
+double sq(double x) { return x * x; }
+
+// Radius circle m needs, centred at c, for p to lie in tuple e (which contains m).
+double need(const std::vector<Circle>& circles, const CoverEdge& e, int m, const Vec2& c,
+            const Vec2& p) {
+    const int other = e[0] == m ? e[1] : e[0];
+    if (other == m) return (p - c).norm();
+    return tuple_min_radius(c, circles[other], p);
+}
+
+Tuple with_circle(const std::vector<Circle>& circles, const CoverEdge& e, int m, const Circle& cm) {
+    return Tuple{e[0] == m ? cm : circles[e[0]], e[1] == m ? cm : circles[e[1]]};
+}
+
+// Union area of the tuples around circle m, by inclusion-exclusion on the shared disc: the
+// tuples meeting at m overlap in (at least) m's disc.
+double local_area(const std::vector<Circle>& circles, const std::vector<CoverEdge>& edges,
+                  const std::vector<int>& inc, int m, const Circle& cm) {
+    double a = 0.0;
+    for (int e : inc) a += tuple_area(with_circle(circles, edges[e], m, cm));
+    return a - static_cast<double>(inc.size() - 1) * kPi * cm.r * cm.r;
+}
+
+std::vector<std::vector<int>> incidence(std::size_t n_circles, const std::vector<CoverEdge>& edges) {
+    std::vector<std::vector<int>> inc(n_circles);
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+        inc[edges[e][0]].push_back(e);
+        if (edges[e][1] != edges[e][0]) inc[edges[e][1]].push_back(e);
+    }
+    return inc;
+}
+
+}  // namespace
+
+std::vector<Tuple> tuples_of(const std::vector<Circle>& circles, const std::vector<CoverEdge>& edges) {
+    std::vector<Tuple> out;
+    out.reserve(edges.size());
+    for (const CoverEdge& e : edges) out.push_back(Tuple{circles[e[0]], circles[e[1]]});
+    return out;
+}
+
+void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& original,
+                    std::vector<Circle>& circles, const std::vector<CoverEdge>& edges, int passes) {
+    const int ne = static_cast<int>(edges.size());
+    const int np = static_cast<int>(problem.points.size());
+    if (ne == 0) return;
+    const auto inc = incidence(circles.size(), edges);
+    // Signed distance of every point to every tuple, refreshed for the tuples a move changes.
+    std::vector<double> sd(static_cast<std::size_t>(np) * ne);
+    auto refresh = [&](int e) {
+        const Tuple t = Tuple{circles[edges[e][0]], circles[edges[e][1]]};
+        for (int p = 0; p < np; ++p) sd[p * ne + e] = tuple_signed_distance(t, problem.points[p]);
+    };
+    for (int e = 0; e < ne; ++e) refresh(e);
+    std::vector<char> in_u(ne, 0);
+    std::vector<int> mine;
+    mine.reserve(np);
+    for (int pass = 0; pass < passes; ++pass) {
+        for (int m = 0; m < static_cast<int>(circles.size()); ++m) {
+            const std::vector<int>& u = inc[m];
+            if (u.empty()) continue;
+            std::fill(in_u.begin(), in_u.end(), 0);
+            for (int e : u) in_u[e] = 1;
+            // The points m answers for: assigned (nearest tuple) to one of m's tuples and not
+            // already covered by a tuple without m (paper: G_in and G_out of U).
+            mine.clear();
+            for (int p = 0; p < np; ++p) {
+                int best = 0;
+                bool elsewhere = false;
+                for (int e = 0; e < ne; ++e) {
+                    const double d = sd[p * ne + e];
+                    if (d < sd[p * ne + best]) best = e;
+                    if (!in_u[e] && d <= 0.0) elsewhere = true;
+                }
+                if (in_u[best] && !elsewhere) mine.push_back(p);
+            }
+            auto radius_at = [&](const Vec2& c) {
+                double r = 0.0;
+                for (int p : mine) {
+                    double q = std::numeric_limits<double>::infinity();
+                    for (int e : u) q = std::min(q, need(circles, edges[e], m, c, problem.points[p]));
+                    r = std::max(r, q);
+                }
+                return r;
+            };
+            const Circle& o = original[m];
+            auto score = [&](const Vec2& c, double r) {
+                const double energy = (c - o.c).squaredNorm() + sq(std::max(0.0, r - o.r));
+                return local_area(circles, edges, u, m, Circle{c, r}) + kEnergyWeight * energy;
+            };
+            Vec2 best_c = circles[m].c;
+            double best_r = radius_at(best_c);
+            double best_s = score(best_c, best_r);
+            double span = std::max(circles[m].r, 0.02 * problem.size);
+            for (int level = 0; level < kLevels; ++level) {
+                const Vec2 centre = best_c;
+                for (int ring = 1; ring <= kRings; ++ring) {
+                    for (int ray = 0; ray < kRays; ++ray) {
+                        // Rays of successive rings are staggered so the web has no blind spokes.
+                        const double th = 2.0 * kPi * (ray + 0.5 * (ring % 2)) / kRays;
+                        const Vec2 c = centre + (span * ring / kRings) * Vec2(std::cos(th), std::sin(th));
+                        const double r = radius_at(c);
+                        const double s = score(c, r);
+                        if (s < best_s) best_s = s, best_c = c, best_r = r;
+                    }
+                }
+                span /= kShrink;
+            }
+            circles[m] = Circle{best_c, best_r};
+            for (int e : u) refresh(e);
+        }
+    }
+}
+
+bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
+                  const std::vector<CoverEdge>& edges) {
+    const double margin = kMargin * problem.size;
+    const auto inc = incidence(circles.size(), edges);
+    std::vector<Tuple> tuples = tuples_of(circles, edges);
+    std::vector<Interval> ivs;
+    for (int iter = 0; iter < 100000; ++iter) {
+        bool changed = false;
+        for (const auto& seg : problem.segments) {
+            const Vec2 &p = seg[0], &q = seg[1];
+            if (tuples_cover_segment(tuples, p, q)) continue;
+            // First uncovered piece [g0, g1] of the segment.
+            ivs.clear();
+            for (const Tuple& t : tuples)
+                if (auto iv = tuple_segment_interval(t, p, q)) ivs.push_back(*iv);
+            std::sort(ivs.begin(), ivs.end(),
+                      [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+            double reach = 0.0, g0 = -1.0, g1 = 1.0;
+            for (const Interval& iv : ivs) {
+                if (iv.lo > reach) {
+                    g0 = reach;
+                    g1 = iv.lo;
+                    break;
+                }
+                reach = std::max(reach, iv.hi);
+            }
+            if (g0 < 0.0) g0 = reach;
+            const Vec2 pts[3] = {p + g0 * (q - p), p + g1 * (q - p), p + 0.5 * (g0 + g1) * (q - p)};
+            // Cheapest single-circle growth that puts the whole piece into one tuple.
+            int best_m = -1;
+            double best_r = 0.0, best_cost = std::numeric_limits<double>::infinity();
+            for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+                for (int m : {edges[e][0], edges[e][1]}) {
+                    double r = circles[m].r;
+                    for (const Vec2& x : pts) r = std::max(r, need(circles, edges[e], m, circles[m].c, x) + margin);
+                    const double cost = local_area(circles, edges, inc[m], m, Circle{circles[m].c, r}) -
+                                        local_area(circles, edges, inc[m], m, circles[m]);
+                    if (cost < best_cost) best_cost = cost, best_m = m, best_r = r;
+                }
+            }
+            if (best_m < 0) return false;
+            circles[best_m].r = best_r;
+            tuples = tuples_of(circles, edges);
+            changed = true;
+        }
+        if (!changed) return true;
+    }
+    return false;
+}
+
+namespace {
+
+// Edges after dropping circle `drop` in favour of `keep` (its neighbours pass to keep).
+std::vector<CoverEdge> contract(const std::vector<CoverEdge>& edges, int drop, int keep) {
+    std::vector<CoverEdge> out;
+    for (CoverEdge e : edges) {
+        for (int& v : e)
+            if (v == drop) v = keep;
+        if (e[0] == e[1]) continue;
+        if (e[0] > e[1]) std::swap(e[0], e[1]);
+        if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+    }
+    if (out.empty()) out.push_back({keep, keep});
+    return out;
+}
+
+// Removes circle `drop` (no edge refers to it any more) and renumbers the edges.
+void erase_circle(std::vector<Circle>& v, std::vector<Circle>& original, std::vector<CoverEdge>& edges,
+                  int drop) {
+    v.erase(v.begin() + drop);
+    original.erase(original.begin() + drop);
+    for (CoverEdge& e : edges)
+        for (int& x : e)
+            if (x > drop) --x;
+}
+
+}  // namespace
+
+void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
+                  std::vector<Circle>& circles, std::vector<CoverEdge>& edges, int max_tuples) {
+    if (max_tuples <= 0) return;
+    while (static_cast<int>(edges.size()) > max_tuples) {
+        double best_area = std::numeric_limits<double>::infinity();
+        std::vector<Circle> best_circles;
+        std::vector<CoverEdge> best_edges;
+        int best_drop = -1;
+        for (const CoverEdge& e : edges) {
+            if (e[0] == e[1]) continue;
+            for (int side = 0; side < 2; ++side) {
+                const int keep = e[side], drop = e[1 - side];
+                std::vector<CoverEdge> cand_edges = contract(edges, drop, keep);
+                std::vector<Circle> cand = circles;
+                optimise_cover(problem, original, cand, cand_edges, 2);
+                const double a = tuples_union_area(tuples_of(cand, cand_edges), 512);
+                if (a < best_area) {
+                    best_area = a;
+                    best_circles = std::move(cand);
+                    best_edges = std::move(cand_edges);
+                    best_drop = drop;
+                }
+            }
+        }
+        if (best_drop < 0) return;
+        circles = std::move(best_circles);
+        edges = std::move(best_edges);
+        erase_circle(circles, original, edges, best_drop);
+    }
+}
+
+}  // namespace matrvo
