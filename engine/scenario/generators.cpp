@@ -1,0 +1,122 @@
+#include "scenario/generators.hpp"
+
+#include <cmath>
+
+#include "geometry/input_error.hpp"
+
+namespace matrvo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// SplitMix64: tiny, fast and fully specified, so generated scenarios are the same everywhere.
+struct SplitMix64 {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k, const Vec2& p,
+                         const Vec2& goal) {
+    ScenarioAgent a;
+    a.shape = g.shapes[static_cast<std::size_t>(k) % g.shapes.size()];
+    a.position = p;
+    a.goal = goal;
+    a.heading = heading_toward(p, goal);
+    a.params = g.params ? *g.params : defaults;
+    return a;
+}
+
+double shape_radius(const ShapeSet& shapes, const std::string& name) {
+    const ShapeModel& m = *shapes.at(name);
+    return m.disc.r + m.disc.c.norm();  // bounding disc about the local origin
+}
+
+void ring(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent>& out) {
+    for (int k = 0; k < g.count; ++k) {
+        const double a = 2.0 * kPi * k / g.count;
+        const Vec2 u(std::cos(a), std::sin(a));
+        out.push_back(make_agent(g, d, k, g.center + g.radius * u, g.center - g.radius * u));
+    }
+}
+
+void two_streams(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent>& out) {
+    // Each stream is a block of rows x cols; rows across the direction of travel.
+    const int per_stream = g.count / 2;
+    const int rows = g.rows > 0 ? g.rows : static_cast<int>(std::ceil(std::sqrt(per_stream)));
+    const int cols = (per_stream + rows - 1) / rows;
+    int k = 0;
+    for (int s = 0; s < 2; ++s) {
+        const Vec2 dir = s == 0 ? Vec2(1.0, 0.0) : Vec2(0.0, 1.0);
+        const Vec2 side = perp(dir);
+        const int n = s == 0 ? per_stream : g.count - per_stream;
+        for (int i = 0; i < n; ++i) {
+            const int row = i % rows, col = i / rows;
+            const Vec2 p = g.center - g.offset * dir - col * g.spacing * dir +
+                           (row - 0.5 * (rows - 1)) * g.spacing * side;
+            out.push_back(make_agent(g, d, k++, p, p + 2.0 * g.offset * dir));
+        }
+    }
+    (void)cols;
+}
+
+void lattice(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent>& out) {
+    int k = 0;
+    for (int r = 0; r < g.rows; ++r)
+        for (int c = 0; c < g.cols; ++c) {
+            const Vec2 p = g.origin + Vec2(c * g.spacing, r * g.spacing);
+            out.push_back(make_agent(g, d, k++, p, p + g.goal_offset));
+        }
+}
+
+void box(const Generator& g, const AgentParams& d, const ShapeSet& shapes, std::uint64_t seed,
+         const std::string& file, const std::string& where, std::vector<ScenarioAgent>& out) {
+    SplitMix64 rng{seed};
+    std::vector<std::pair<Vec2, double>> placed;  // bounding discs of this group
+    for (int k = 0; k < g.count; ++k) {
+        const std::string& shape = g.shapes[static_cast<std::size_t>(k) % g.shapes.size()];
+        const double r = shape_radius(shapes, shape);
+        bool ok = false;
+        Vec2 p;
+        for (int attempt = 0; attempt < 2000 && !ok; ++attempt) {
+            p = Vec2(g.min.x() + r + (g.max.x() - g.min.x() - 2 * r) * rng.uniform01(),
+                     g.min.y() + r + (g.max.y() - g.min.y() - 2 * r) * rng.uniform01());
+            ok = true;
+            for (const auto& [q, rq] : placed)
+                if ((p - q).norm() < r + rq + 0.1) { ok = false; break; }
+        }
+        if (!ok || g.max.x() - g.min.x() < 2 * r || g.max.y() - g.min.y() < 2 * r)
+            throw InputError(file, where, "box too small to place " + std::to_string(g.count) +
+                                              " agents without overlap");
+        placed.emplace_back(p, r);
+        out.push_back(make_agent(g, d, k, p, p + (g.goal_min - g.min)));
+    }
+}
+
+}  // namespace
+
+double heading_toward(const Vec2& from, const Vec2& to) {
+    const Vec2 d = to - from;
+    return d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0;
+}
+
+std::vector<ScenarioAgent> expand_generator(const Generator& g, const AgentParams& defaults,
+                                            const ShapeSet& shapes, std::uint64_t seed,
+                                            const std::string& file, const std::string& where) {
+    if (g.shapes.empty()) throw InputError(file, where + "/shapes", "needs at least one shape");
+    std::vector<ScenarioAgent> out;
+    switch (g.kind) {
+        case GeneratorKind::ring: ring(g, defaults, out); break;
+        case GeneratorKind::two_streams: two_streams(g, defaults, out); break;
+        case GeneratorKind::lattice: lattice(g, defaults, out); break;
+        case GeneratorKind::box: box(g, defaults, shapes, seed, file, where, out); break;
+    }
+    return out;
+}
+
+}  // namespace matrvo

@@ -1,0 +1,501 @@
+#include "scenario/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include "geometry/input_error.hpp"
+#include "scenario/generators.hpp"
+#include "shape/shape_file.hpp"
+#include "world/convex_decomposition.hpp"
+#include "world/exact_contact.hpp"
+
+namespace matrvo {
+namespace {
+
+using nlohmann::json;
+
+// ---------------------------------------------------------------- reading with JSON paths ----
+
+struct Reader {
+    const std::string& file;
+
+    [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
+        throw InputError(file, path.empty() ? "/" : path, reason);
+    }
+    void expect_object(const json& j, const std::string& path,
+                       std::initializer_list<const char*> allowed) const {
+        if (!j.is_object()) fail(path, "expected an object");
+        for (const auto& [key, value] : j.items()) {
+            bool known = false;
+            for (const char* a : allowed) known = known || key == a;
+            if (!known) fail(path + "/" + key, "unknown field");
+        }
+    }
+    double number(const json& j, const std::string& path) const {
+        if (!j.is_number()) fail(path, "expected a number");
+        const double v = j.get<double>();
+        if (!std::isfinite(v)) fail(path, "not a finite number");
+        return v;
+    }
+    double number(const json& obj, const char* key, const std::string& path, double dflt) const {
+        return obj.contains(key) ? number(obj[key], path + "/" + key) : dflt;
+    }
+    double positive(const json& obj, const char* key, const std::string& path, double dflt) const {
+        const double v = number(obj, key, path, dflt);
+        if (!(v > 0.0)) fail(path + "/" + key, "must be > 0");
+        return v;
+    }
+    int integer(const json& obj, const char* key, const std::string& path, int dflt, int lo) const {
+        if (!obj.contains(key)) return dflt;
+        const json& j = obj[key];
+        const std::string p = path + "/" + key;
+        if (!j.is_number_integer()) fail(p, "expected an integer");
+        const auto v = j.get<long long>();
+        if (v < lo || v > 10'000'000) fail(p, "out of range (" + std::to_string(lo) + "..1e7)");
+        return static_cast<int>(v);
+    }
+    std::string string(const json& obj, const char* key, const std::string& path,
+                       const std::string& dflt) const {
+        if (!obj.contains(key)) return dflt;
+        if (!obj[key].is_string()) fail(path + "/" + key, "expected a string");
+        return obj[key].get<std::string>();
+    }
+    Vec2 vec2(const json& j, const std::string& path) const {
+        if (!j.is_array() || j.size() != 2) fail(path, "expected [x, y]");
+        return Vec2(number(j[0], path + "/0"), number(j[1], path + "/1"));
+    }
+    Vec2 vec2(const json& obj, const char* key, const std::string& path) const {
+        if (!obj.contains(key)) fail(path + "/" + key, "missing");
+        return vec2(obj[key], path + "/" + key);
+    }
+    Vec2 vec2(const json& obj, const char* key, const std::string& path, const Vec2& dflt) const {
+        return obj.contains(key) ? vec2(obj[key], path + "/" + key) : dflt;
+    }
+};
+
+HeadingPolicy parse_policy(const Reader& r, const std::string& s, const std::string& path) {
+    for (HeadingPolicy p : {HeadingPolicy::fixed, HeadingPolicy::velocity, HeadingPolicy::fit})
+        if (heading_policy_name(p) == s) return p;
+    r.fail(path, "unknown heading policy '" + s + "' (expected fixed, velocity, fit)");
+}
+
+AgentParams parse_params(const Reader& r, const json& j, const std::string& path,
+                         const AgentParams& base) {
+    AgentParams p = base;
+    p.max_speed = r.positive(j, "max_speed", path, base.max_speed);
+    p.pref_speed = r.positive(j, "pref_speed", path, base.pref_speed);
+    p.responsibility = r.positive(j, "responsibility", path, base.responsibility);
+    p.goal_radius = r.positive(j, "goal_radius", path, base.goal_radius);
+    p.max_turn_rate = r.positive(j, "max_turn_rate", path, base.max_turn_rate);
+    if (j.contains("heading_policy"))
+        p.heading_policy = parse_policy(r, r.string(j, "heading_policy", path, ""),
+                                        path + "/heading_policy");
+    return p;
+}
+
+#define MATRVO_PARAM_KEYS "max_speed", "pref_speed", "responsibility", "goal_radius", \
+                          "max_turn_rate", "heading_policy"
+
+ScenarioAgent parse_agent(const Reader& r, const json& j, const std::string& path,
+                          const AgentParams& defaults) {
+    r.expect_object(j, path, {"shape", "position", "heading", "goal", MATRVO_PARAM_KEYS});
+    ScenarioAgent a;
+    if (!j.contains("shape")) r.fail(path + "/shape", "missing");
+    a.shape = r.string(j, "shape", path, "");
+    a.position = r.vec2(j, "position", path);
+    a.heading = r.number(j, "heading", path, 0.0);
+    if (j.contains("goal") && !j["goal"].is_null()) a.goal = r.vec2(j["goal"], path + "/goal");
+    a.params = parse_params(r, j, path, defaults);
+    return a;
+}
+
+std::vector<std::string> parse_shapes(const Reader& r, const json& j, const std::string& path) {
+    std::vector<std::string> out;
+    if (!j.contains("shapes")) r.fail(path + "/shapes", "missing");
+    const json& s = j["shapes"];
+    if (!s.is_array() || s.empty()) r.fail(path + "/shapes", "expected a non-empty list of names");
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!s[i].is_string()) r.fail(path + "/shapes/" + std::to_string(i), "expected a string");
+        out.push_back(s[i].get<std::string>());
+    }
+    return out;
+}
+
+Generator parse_generator(const Reader& r, const json& j, const std::string& path) {
+    if (!j.is_object()) r.fail(path, "expected an object");
+    Generator g;
+    const std::string type = r.string(j, "type", path, "");
+    if (type == "ring") {
+        r.expect_object(j, path, {"type", "shapes", "count", "center", "radius", "params"});
+        g.kind = GeneratorKind::ring;
+        g.count = r.integer(j, "count", path, 0, 1);
+        g.center = r.vec2(j, "center", path, Vec2::Zero());
+        g.radius = r.positive(j, "radius", path, 0.0);
+    } else if (type == "two_streams") {
+        r.expect_object(j, path,
+                        {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params"});
+        g.kind = GeneratorKind::two_streams;
+        g.count = r.integer(j, "count", path, 0, 2);
+        g.center = r.vec2(j, "center", path, Vec2::Zero());
+        g.spacing = r.positive(j, "spacing", path, 0.0);
+        g.offset = r.positive(j, "offset", path, 0.0);
+        g.rows = r.integer(j, "rows", path, 0, 0);
+    } else if (type == "lattice") {
+        r.expect_object(j, path,
+                        {"type", "shapes", "rows", "cols", "origin", "spacing", "goal_offset",
+                         "params"});
+        g.kind = GeneratorKind::lattice;
+        g.rows = r.integer(j, "rows", path, 0, 1);
+        g.cols = r.integer(j, "cols", path, 0, 1);
+        g.origin = r.vec2(j, "origin", path, Vec2::Zero());
+        g.spacing = r.positive(j, "spacing", path, 0.0);
+        g.goal_offset = r.vec2(j, "goal_offset", path);
+    } else if (type == "box") {
+        r.expect_object(j, path, {"type", "shapes", "count", "min", "max", "goal_min", "params"});
+        g.kind = GeneratorKind::box;
+        g.count = r.integer(j, "count", path, 0, 1);
+        g.min = r.vec2(j, "min", path);
+        g.max = r.vec2(j, "max", path);
+        g.goal_min = r.vec2(j, "goal_min", path);
+        if (!(g.max.x() > g.min.x() && g.max.y() > g.min.y()))
+            r.fail(path + "/max", "must be above and right of min");
+    } else {
+        r.fail(path + "/type", "unknown generator '" + type +
+                                   "' (expected ring, two_streams, lattice, box)");
+    }
+    g.shapes = parse_shapes(r, j, path);
+    if (g.kind != GeneratorKind::lattice && !j.contains("count")) r.fail(path + "/count", "missing");
+    return g;
+}
+
+Obstacle parse_obstacle(const Reader& r, const json& j, const std::string& path) {
+    r.expect_object(j, path, {"vertices"});
+    if (!j.contains("vertices") || !j["vertices"].is_array())
+        r.fail(path + "/vertices", "expected a list of [x, y]");
+    Obstacle o;
+    const json& v = j["vertices"];
+    for (std::size_t i = 0; i < v.size(); ++i)
+        o.vertices.push_back(r.vec2(v[i], path + "/vertices/" + std::to_string(i)));
+    if (o.vertices.size() < 3) r.fail(path + "/vertices", "needs at least 3 vertices");
+    return o;
+}
+
+// ----------------------------------------------------------------------------- writing ----
+
+json to_json(const Vec2& v) { return json::array({v.x(), v.y()}); }
+
+json params_json(const AgentParams& p) {
+    return json{{"max_speed", p.max_speed},         {"pref_speed", p.pref_speed},
+                {"responsibility", p.responsibility}, {"goal_radius", p.goal_radius},
+                {"max_turn_rate", p.max_turn_rate},
+                {"heading_policy", std::string(heading_policy_name(p.heading_policy))}};
+}
+
+json generator_json(const Generator& g) {
+    json j{{"type", std::string(generator_kind_name(g.kind))}, {"shapes", g.shapes}};
+    switch (g.kind) {
+        case GeneratorKind::ring:
+            j["count"] = g.count; j["center"] = to_json(g.center); j["radius"] = g.radius;
+            break;
+        case GeneratorKind::two_streams:
+            j["count"] = g.count; j["center"] = to_json(g.center); j["spacing"] = g.spacing;
+            j["offset"] = g.offset;
+            if (g.rows > 0) j["rows"] = g.rows;
+            break;
+        case GeneratorKind::lattice:
+            j["rows"] = g.rows; j["cols"] = g.cols; j["origin"] = to_json(g.origin);
+            j["spacing"] = g.spacing; j["goal_offset"] = to_json(g.goal_offset);
+            break;
+        case GeneratorKind::box:
+            j["count"] = g.count; j["min"] = to_json(g.min); j["max"] = to_json(g.max);
+            j["goal_min"] = to_json(g.goal_min);
+            break;
+    }
+    if (g.params) j["params"] = params_json(*g.params);
+    return j;
+}
+
+// ------------------------------------------------------------------------- validation ----
+
+std::shared_ptr<const ShapeModel> find_shape(const std::string& name,
+                                             const std::vector<std::filesystem::path>& dirs,
+                                             const std::string& file, const std::string& where) {
+    std::string looked;
+    for (const auto& d : dirs) {
+        const auto p = d / (name + ".json");
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(p, ec))
+            return std::make_shared<const ShapeModel>(make_shape_model(load_shape_file(p)));
+        looked += (looked.empty() ? "" : ", ") + d.string();
+    }
+    throw InputError(file, where, "unknown shape '" + name + "' (looked in: " + looked + ")");
+}
+
+bool proper_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+    const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
+           d4 != 0;
+}
+
+void validate_obstacle(Obstacle& o, const std::string& file, const std::string& path) {
+    const double a = piece_signed_area(o.vertices);
+    if (std::abs(a) < 1e-9) throw InputError(file, path + "/vertices", "zero area");
+    const std::size_t n = o.vertices.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = i + 2; k < n; ++k) {
+            if (i == 0 && k == n - 1) continue;
+            if (proper_cross(o.vertices[i], o.vertices[(i + 1) % n], o.vertices[k],
+                             o.vertices[(k + 1) % n]))
+                throw InputError(file, path + "/vertices/" + std::to_string(i),
+                                 "edge crosses edge " + std::to_string(k) + " (not simple)");
+        }
+}
+
+bool point_in_polygon(const Polygon& poly, const Vec2& p) {
+    bool in = false;
+    for (std::size_t i = 0, n = poly.size(), j = n - 1; i < n; j = i++) {
+        const Vec2& a = poly[i];
+        const Vec2& b = poly[j];
+        if ((a.y() > p.y()) != (b.y() > p.y()) &&
+            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+            in = !in;
+    }
+    return in;
+}
+
+}  // namespace
+
+std::string_view heading_policy_name(HeadingPolicy p) {
+    switch (p) {
+        case HeadingPolicy::fixed: return "fixed";
+        case HeadingPolicy::velocity: return "velocity";
+        case HeadingPolicy::fit: return "fit";
+    }
+    return "fixed";
+}
+
+std::string_view generator_kind_name(GeneratorKind k) {
+    switch (k) {
+        case GeneratorKind::ring: return "ring";
+        case GeneratorKind::two_streams: return "two_streams";
+        case GeneratorKind::lattice: return "lattice";
+        case GeneratorKind::box: return "box";
+    }
+    return "ring";
+}
+
+int Scenario::steps() const {
+    if (max_steps > 0) return max_steps;
+    return static_cast<int>(std::ceil(duration / time_step - 1e-9));
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+    const Reader r{file};
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+    }
+    r.expect_object(j, "", {"name", "description", "shapes_dir", "method", "params", "seed",
+                            "duration", "max_steps", "agent_defaults", "agents", "generators",
+                            "obstacles"});
+    Scenario s;
+    s.name = r.string(j, "name", "", "");
+    s.description = r.string(j, "description", "", "");
+    s.shapes_dir = r.string(j, "shapes_dir", "", "");
+    const std::string method = r.string(j, "method", "", "matrvo");
+    const auto m = parse_method(method);
+    if (!m) r.fail("/method", "unknown method '" + method + "' (expected " + method_names() + ")");
+    s.method = *m;
+    if (j.contains("params")) {
+        const json& p = j["params"];
+        r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
+                                       "time_step"});
+        s.tau = r.positive(p, "tau", "/params", s.tau);
+        s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
+        s.neighbour_dist = r.positive(p, "neighbour_dist", "/params", s.neighbour_dist);
+        s.max_neighbours = r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0);
+        s.time_step = r.positive(p, "time_step", "/params", s.time_step);
+    }
+    if (j.contains("seed")) {
+        if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
+        s.seed = j["seed"].get<std::uint64_t>();
+    }
+    s.duration = r.positive(j, "duration", "", s.duration);
+    s.max_steps = r.integer(j, "max_steps", "", 0, 0);
+    if (j.contains("agent_defaults")) {
+        r.expect_object(j["agent_defaults"], "/agent_defaults", {MATRVO_PARAM_KEYS});
+        s.agent_defaults = parse_params(r, j["agent_defaults"], "/agent_defaults", AgentParams{});
+    }
+    auto list = [&](const char* key) -> const json* {
+        if (!j.contains(key)) return nullptr;
+        if (!j[key].is_array()) r.fail(std::string("/") + key, "expected a list");
+        return &j[key];
+    };
+    if (const json* a = list("agents"))
+        for (std::size_t i = 0; i < a->size(); ++i)
+            s.agents.push_back(
+                parse_agent(r, (*a)[i], "/agents/" + std::to_string(i), s.agent_defaults));
+    if (const json* g = list("generators"))
+        for (std::size_t i = 0; i < g->size(); ++i) {
+            const std::string path = "/generators/" + std::to_string(i);
+            Generator gen = parse_generator(r, (*g)[i], path);
+            if ((*g)[i].contains("params")) {
+                r.expect_object((*g)[i]["params"], path + "/params", {MATRVO_PARAM_KEYS});
+                gen.params = parse_params(r, (*g)[i]["params"], path + "/params", s.agent_defaults);
+            }
+            s.generators.push_back(std::move(gen));
+        }
+    if (const json* o = list("obstacles"))
+        for (std::size_t i = 0; i < o->size(); ++i)
+            s.obstacles.push_back(parse_obstacle(r, (*o)[i], "/obstacles/" + std::to_string(i)));
+    if (s.agents.empty() && s.generators.empty()) r.fail("/agents", "the scenario has no agents");
+    return s;
+}
+
+std::string scenario_to_json(const Scenario& s) {
+    json j;
+    j["name"] = s.name;
+    if (!s.description.empty()) j["description"] = s.description;
+    if (!s.shapes_dir.empty()) j["shapes_dir"] = s.shapes_dir;
+    j["method"] = std::string(method_name(s.method));
+    j["params"] = {{"tau", s.tau},
+                   {"tau_obstacle", s.tau_obstacle},
+                   {"neighbour_dist", s.neighbour_dist},
+                   {"max_neighbours", s.max_neighbours},
+                   {"time_step", s.time_step}};
+    j["seed"] = s.seed;
+    j["duration"] = s.duration;
+    if (s.max_steps > 0) j["max_steps"] = s.max_steps;
+    j["agent_defaults"] = params_json(s.agent_defaults);
+    j["agents"] = json::array();
+    for (const ScenarioAgent& a : s.agents) {
+        json ja = params_json(a.params);
+        ja["shape"] = a.shape;
+        ja["position"] = to_json(a.position);
+        ja["heading"] = a.heading;
+        ja["goal"] = a.goal ? to_json(*a.goal) : json(nullptr);
+        j["agents"].push_back(std::move(ja));
+    }
+    if (!s.generators.empty()) {
+        j["generators"] = json::array();
+        for (const Generator& g : s.generators) j["generators"].push_back(generator_json(g));
+    }
+    j["obstacles"] = json::array();
+    for (const Obstacle& o : s.obstacles) {
+        json v = json::array();
+        for (const Vec2& p : o.vertices) v.push_back(to_json(p));
+        j["obstacles"].push_back(json{{"vertices", v}});
+    }
+    return j.dump(2) + "\n";
+}
+
+LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& file,
+                                const std::filesystem::path& fallback_shapes_dir) {
+    const std::string f = file.string();
+    LoadedScenario out;
+    out.file = file;
+    out.scenario = s;
+    const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    std::vector<std::filesystem::path> dirs;
+    if (!s.shapes_dir.empty()) dirs.push_back(dir / s.shapes_dir);
+    dirs.push_back(dir / ".." / "shapes");
+    dirs.push_back(dir / "shapes");
+    if (!fallback_shapes_dir.empty()) dirs.push_back(fallback_shapes_dir);
+
+    std::vector<std::string> where;  // JSON path of every expanded agent, for messages
+    auto need = [&](const std::string& name, const std::string& path) {
+        if (!out.shapes.count(name)) out.shapes[name] = find_shape(name, dirs, f, path);
+    };
+    for (std::size_t i = 0; i < s.agents.size(); ++i) {
+        const std::string path = "/agents/" + std::to_string(i);
+        need(s.agents[i].shape, path + "/shape");
+        out.agents.push_back(s.agents[i]);
+        where.push_back(path);
+    }
+    for (std::size_t i = 0; i < s.generators.size(); ++i) {
+        const std::string path = "/generators/" + std::to_string(i);
+        for (std::size_t k = 0; k < s.generators[i].shapes.size(); ++k)
+            need(s.generators[i].shapes[k], path + "/shapes/" + std::to_string(k));
+        const auto gen = expand_generator(s.generators[i], s.agent_defaults, out.shapes,
+                                          s.seed + 0x9E37ull * (i + 1), f, path);
+        for (std::size_t k = 0; k < gen.size(); ++k) {
+            out.agents.push_back(gen[k]);
+            where.push_back(path + " (agent " + std::to_string(k) + ")");
+        }
+    }
+    // Obstacles: simple polygons, stored CCW.
+    std::vector<std::vector<Polygon>> obstacle_pieces;
+    for (std::size_t i = 0; i < out.scenario.obstacles.size(); ++i) {
+        Obstacle& o = out.scenario.obstacles[i];
+        validate_obstacle(o, f, "/obstacles/" + std::to_string(i));
+        obstacle_pieces.push_back(convex_decomposition(o.vertices));
+    }
+    // Exact outlines at the start: inside an obstacle, or overlapping another agent.
+    std::map<std::string, std::vector<Polygon>> local_pieces;
+    for (const auto& [name, model] : out.shapes) local_pieces[name] = convex_decomposition(model->outline);
+    std::vector<std::vector<Polygon>> placed(out.agents.size());
+    std::vector<double> reach(out.agents.size());
+    for (std::size_t i = 0; i < out.agents.size(); ++i) {
+        const ScenarioAgent& a = out.agents[i];
+        place_pieces(local_pieces[a.shape], Pose{a.position, a.heading}, placed[i]);
+        const ShapeModel& m = *out.shapes[a.shape];
+        reach[i] = m.disc.r + m.disc.c.norm();
+        for (std::size_t k = 0; k < obstacle_pieces.size(); ++k) {
+            if (outlines_overlap(placed[i], obstacle_pieces[k]))
+                throw InputError(f, where[i] + "/position",
+                                 "agent starts inside obstacle " + std::to_string(k));
+            if (a.goal && point_in_polygon(out.scenario.obstacles[k].vertices, *a.goal))
+                throw InputError(f, where[i] + "/goal", "goal inside obstacle " + std::to_string(k));
+        }
+    }
+    for (std::size_t i = 0; i < out.agents.size(); ++i)
+        for (std::size_t k = i + 1; k < out.agents.size(); ++k) {
+            if ((out.agents[i].position - out.agents[k].position).norm() > reach[i] + reach[k])
+                continue;
+            if (outlines_overlap(placed[i], placed[k]))
+                throw InputError(f, where[k] + "/position",
+                                 "overlaps " + where[i] + " at the start");
+        }
+    return out;
+}
+
+LoadedScenario load_scenario(const std::filesystem::path& file,
+                             const std::filesystem::path& fallback_shapes_dir) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file.string(), "", "cannot open file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return prepare_scenario(parse_scenario(ss.str(), file.string()), file, fallback_shapes_dir);
+}
+
+void save_scenario(const Scenario& s, const std::filesystem::path& file) {
+    const std::string text = scenario_to_json(s);
+    auto tmp = file;
+    tmp += ".tmp-save";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(file.string(), "", "cannot write (directory not writable?)");
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            throw InputError(file.string(), "", "write failed");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw InputError(file.string(), "", "cannot replace the file: " + ec.message());
+    }
+}
+
+}  // namespace matrvo

@@ -1,0 +1,132 @@
+#pragma once
+// Scenarios: plain, editable data (the UI edits these structs and saves them with save_scenario).
+// A scenario names shapes (assets/shapes/<name>.json), lists agents explicitly and/or through
+// generators (ring, two streams, lattice, box groups), static obstacles (polygons), the method and
+// its parameters, a seed and a duration. JSON format: docs/scenarios.md.
+//
+// Round trip: load -> save -> load gives equal structs (doubles are written with the shortest
+// representation that reads back to the same value). Errors are InputError naming the file, the
+// JSON path (/agents/3/goal) and the reason.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/types.hpp"
+#include "shape/shape_model.hpp"
+#include "steer/agent_def.hpp"
+#include "steer/method.hpp"
+
+namespace matrvo {
+
+// Per-agent motion parameters (defaults for a scenario, a generator, or one agent).
+struct AgentParams {
+    double max_speed = 2.0;
+    double pref_speed = 1.5;
+    double responsibility = 0.5;
+    double goal_radius = 0.5;
+    double max_turn_rate = 1.0;
+    HeadingPolicy heading_policy = HeadingPolicy::fixed;
+    bool operator==(const AgentParams&) const = default;
+};
+
+struct ScenarioAgent {
+    std::string shape;
+    Vec2 position = Vec2::Zero();
+    double heading = 0.0;
+    std::optional<Vec2> goal;
+    AgentParams params;
+    bool operator==(const ScenarioAgent&) const = default;
+};
+
+enum class GeneratorKind { ring, two_streams, lattice, box };
+
+// One generator; only the fields of its kind are used (and saved).
+//   ring:        `count` agents evenly on a circle (center, radius), goal = antipodal point.
+//   two_streams: `count` agents in two perpendicular blocks of rows x columns `spacing` apart;
+//                block 1 starts `offset` left of `center` moving +x, block 2 `offset` below
+//                moving +y; each goal is 2*offset further along its direction.
+//   lattice:     rows x cols grid at `origin`, `spacing` apart; goal = position + goal_offset.
+//   box:         `count` agents at seeded random, non-overlapping positions in [min, max];
+//                goal = position translated by (goal_min - min). Several boxes = groups.
+// Shapes are used cyclically; heading: toward the goal.
+struct Generator {
+    GeneratorKind kind = GeneratorKind::ring;
+    std::vector<std::string> shapes;
+    int count = 0;
+    Vec2 center = Vec2::Zero();
+    double radius = 0.0;
+    double spacing = 0.0;
+    double offset = 0.0;
+    int rows = 0;
+    int cols = 0;
+    Vec2 origin = Vec2::Zero();
+    Vec2 goal_offset = Vec2::Zero();
+    Vec2 min = Vec2::Zero();
+    Vec2 max = Vec2::Zero();
+    Vec2 goal_min = Vec2::Zero();
+    std::optional<AgentParams> params;  // none: the scenario's agent_defaults
+    bool operator==(const Generator&) const = default;
+};
+
+struct Obstacle {
+    Polygon vertices;  // world frame, either orientation
+    bool operator==(const Obstacle&) const = default;
+};
+
+struct Scenario {
+    std::string name;
+    std::string description;
+    std::string shapes_dir;  // relative to the scenario file; empty: search the defaults
+    Method method = Method::matrvo;
+    double tau = 3.0;
+    double tau_obstacle = 1.5;
+    double neighbour_dist = 10.0;
+    int max_neighbours = 10;
+    double time_step = 0.1;
+    std::uint64_t seed = 1;
+    double duration = 60.0;  // s; steps = ceil(duration / time_step) unless max_steps > 0
+    int max_steps = 0;
+    AgentParams agent_defaults;
+    std::vector<ScenarioAgent> agents;
+    std::vector<Generator> generators;
+    std::vector<Obstacle> obstacles;
+    bool operator==(const Scenario&) const = default;
+
+    int steps() const;
+};
+
+using ShapeSet = std::map<std::string, std::shared_ptr<const ShapeModel>>;
+
+// A scenario ready to simulate: the data, the shapes it names, every agent (explicit first, then
+// generated, in generator order).
+struct LoadedScenario {
+    std::filesystem::path file;
+    Scenario scenario;
+    ShapeSet shapes;
+    std::vector<ScenarioAgent> agents;
+};
+
+Scenario parse_scenario(const std::string& json_text, const std::string& file_for_errors);
+std::string scenario_to_json(const Scenario& s);  // pretty-printed, ends with a newline
+
+// Reads, parses, resolves shapes, expands generators and validates (InputError on failure).
+// Shapes named "x" are looked up as <dir>/x.json in: the scenario's shapes_dir (relative to the
+// file), <file dir>/../shapes, <file dir>/shapes, then `fallback_shapes_dir` if not empty.
+LoadedScenario load_scenario(const std::filesystem::path& file,
+                             const std::filesystem::path& fallback_shapes_dir = {});
+// The same from data already in memory (the editor); `file` names it in errors and anchors
+// relative shapes_dir.
+LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& file,
+                                const std::filesystem::path& fallback_shapes_dir = {});
+
+// Writes `s` to `file` through a temporary file in the same directory and a rename, so that a
+// failed save never destroys an existing file. Throws InputError if the directory is not writable.
+void save_scenario(const Scenario& s, const std::filesystem::path& file);
+
+std::string_view heading_policy_name(HeadingPolicy p);
+std::string_view generator_kind_name(GeneratorKind k);
+
+}  // namespace matrvo

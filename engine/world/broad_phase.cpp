@@ -1,0 +1,31 @@
+#include "world/broad_phase.hpp"
+
+#include <algorithm>
+
+namespace matrvo {
+
+void BroadPhase::pairs(const std::vector<Vec2>& centres, const std::vector<double>& radii,
+                       double margin, std::vector<std::pair<int, int>>& out) {
+    out.clear();
+    const int n = static_cast<int>(centres.size());
+    order_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order_[static_cast<std::size_t>(i)] = i;
+    auto lo = [&](int i) { return centres[i].x() - radii[i]; };
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+        return lo(a) < lo(b) || (lo(a) == lo(b) && a < b);
+    });
+    for (int s = 0; s < n; ++s) {
+        const int i = order_[s];
+        const double hi = centres[i].x() + radii[i] + margin;
+        for (int t = s + 1; t < n; ++t) {
+            const int j = order_[t];
+            if (lo(j) > hi) break;
+            const double reach = radii[i] + radii[j] + margin;
+            if ((centres[i] - centres[j]).squaredNorm() <= reach * reach)
+                out.emplace_back(std::min(i, j), std::max(i, j));
+        }
+    }
+    std::sort(out.begin(), out.end());
+}
+
+}  // namespace matrvo

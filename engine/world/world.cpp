@@ -1,0 +1,236 @@
+#include "world/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "world/convex_decomposition.hpp"
+
+namespace matrvo {
+
+struct World::Box2D {
+    b2World world{b2Vec2(0.0f, 0.0f)};
+};
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDefaultDensity = 100.0;  // kg/m^2 when a shape gives no mass
+
+double wrap_angle(double a) {
+    a = std::fmod(a + kPi, 2.0 * kPi);
+    if (a < 0.0) a += 2.0 * kPi;
+    return a - kPi;
+}
+
+void add_fixtures(b2Body* body, const std::vector<Polygon>& pieces, double density) {
+    for (const Polygon& piece : pieces) {
+        // b2PolygonShape::Set welds vertices closer than 2.5 mm and replaces a degenerate result
+        // by a 2 x 2 m box: skip slivers (they stay in the exact pieces used for counting).
+        if (piece_signed_area(piece) < 1e-5) continue;
+        b2Vec2 v[b2_maxPolygonVertices];
+        const int n = static_cast<int>(std::min<std::size_t>(piece.size(), b2_maxPolygonVertices));
+        for (int k = 0; k < n; ++k)
+            v[k].Set(static_cast<float>(piece[k].x()), static_cast<float>(piece[k].y()));
+        b2PolygonShape shape;
+        shape.Set(v, n);
+        b2FixtureDef fd;
+        fd.shape = &shape;
+        fd.density = static_cast<float>(density);
+        fd.friction = 0.2f;
+        fd.restitution = 0.0f;
+        body->CreateFixture(&fd);
+    }
+}
+
+void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+        h ^= p[i];
+        h *= 0x100000001b3ull;
+    }
+}
+
+AgentDef make_def(const ScenarioAgent& a, std::shared_ptr<const ShapeModel> shape) {
+    AgentDef d;
+    d.shape = std::move(shape);
+    d.position = a.position;
+    d.heading = a.heading;
+    d.goal = a.goal;
+    d.goal_radius = a.params.goal_radius;
+    d.max_speed = a.params.max_speed;
+    d.pref_speed = a.params.pref_speed;
+    d.responsibility = a.params.responsibility;
+    d.heading_policy = a.params.heading_policy;
+    d.max_turn_rate = a.params.max_turn_rate;
+    return d;
+}
+
+}  // namespace
+
+World::World(const LoadedScenario& sc, const WorldOptions& options)
+    : scenario_(sc.scenario), options_(options), b2_(std::make_unique<Box2D>()) {
+    SimParams p;
+    p.method = options.method;
+    p.tau = scenario_.tau;
+    p.tau_obstacle = scenario_.tau_obstacle;
+    p.neighbour_dist = scenario_.neighbour_dist;
+    p.max_neighbours = scenario_.max_neighbours;
+    p.threads = std::max(1, options.threads);
+    sim_ = std::make_unique<Simulation>(p);
+
+    std::map<std::string, std::shared_ptr<const std::vector<Polygon>>> pieces;
+    for (const auto& [name, model] : sc.shapes)
+        pieces[name] = std::make_shared<const std::vector<Polygon>>(convex_decomposition(model->outline));
+
+    for (const ScenarioAgent& a : sc.agents) {
+        Agent ag;
+        ag.shape = sc.shapes.at(a.shape);
+        ag.local = pieces.at(a.shape);
+        ag.goal = a.goal;
+        ag.goal_radius = a.params.goal_radius;
+        ag.id = sim_->add_agent(make_def(a, ag.shape));
+        b2BodyDef bd;
+        bd.type = b2_dynamicBody;
+        bd.position.Set(static_cast<float>(a.position.x()), static_cast<float>(a.position.y()));
+        bd.angle = static_cast<float>(a.heading);
+        bd.linearDamping = 0.0f;
+        bd.angularDamping = 0.0f;
+        b2Body* body = b2_->world.CreateBody(&bd);
+        const double density =
+            ag.shape->mass > 0.0 && ag.shape->area > 0.0 ? ag.shape->mass / ag.shape->area
+                                                         : kDefaultDensity;
+        add_fixtures(body, *ag.local, density);
+        ag.body = body;
+        reach_.push_back(ag.shape->disc.r + ag.shape->disc.c.norm());
+        agents_.push_back(std::move(ag));
+    }
+    for (const Obstacle& o : scenario_.obstacles) {
+        sim_->add_obstacle(o.vertices);
+        b2BodyDef bd;  // static
+        b2Body* body = b2_->world.CreateBody(&bd);
+        obstacle_pieces_.push_back(convex_decomposition(o.vertices));
+        add_fixtures(body, obstacle_pieces_.back(), 0.0);
+        Vec2 lo = o.vertices[0], hi = o.vertices[0];
+        for (const Vec2& v : o.vertices) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        obstacle_centre_.push_back(0.5 * (lo + hi));
+        obstacle_reach_.push_back(0.5 * (hi - lo).norm());
+    }
+    placed_.resize(agents_.size());
+    centres_.resize(agents_.size());
+    stats_.arrival_time.assign(agents_.size(), -1.0);
+    refresh_poses();
+    update_arrivals();
+}
+
+World::~World() = default;
+
+double World::time() const { return stats_.ticks * scenario_.time_step; }
+
+Pose World::pose(std::size_t i) const {
+    const auto* body = static_cast<const b2Body*>(agents_[i].body);
+    const b2Vec2 p = body->GetPosition();
+    return Pose{Vec2(p.x, p.y), body->GetAngle()};
+}
+
+Vec2 World::velocity(std::size_t i) const {
+    const b2Vec2 v = static_cast<const b2Body*>(agents_[i].body)->GetLinearVelocity();
+    return Vec2(v.x, v.y);
+}
+
+bool World::at_goal(std::size_t i) const {
+    if (!agents_[i].goal) return true;
+    return (pose(i).position - *agents_[i].goal).norm() <= agents_[i].goal_radius;
+}
+
+std::size_t World::agents_at_goal() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < agents_.size(); ++i) n += at_goal(i) ? 1 : 0;
+    return n;
+}
+
+void World::refresh_poses() {
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        const Pose p = pose(i);
+        place_pieces(*agents_[i].local, p, placed_[i]);
+        centres_[i] = p.position;
+    }
+}
+
+void World::step() {
+    const double dt = scenario_.time_step;
+    const auto t0 = std::chrono::steady_clock::now();
+    // 1. Poses and velocities from the bodies into the steering state.
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        const Pose p = pose(i);
+        sim_->set_state(agents_[i].id, p.position, p.angle, velocity(i));
+    }
+    // 2. Steering: every new velocity from the same previous state.
+    sim_->compute_velocities(dt);
+    // 3. Velocities (and the turn that reaches the new heading in one step) onto the bodies.
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        auto* body = static_cast<b2Body*>(agents_[i].body);
+        const Vec2 v = sim_->new_velocity(agents_[i].id);
+        const double turn = wrap_angle(sim_->new_heading(agents_[i].id) - body->GetAngle());
+        body->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+        body->SetAngularVelocity(static_cast<float>(turn / dt));
+    }
+    // 4. Physics resolves real contacts.
+    b2_->world.Step(static_cast<float>(dt), 8, 3);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats_.total_step_ms += ms;
+    stats_.max_step_ms = std::max(stats_.max_step_ms, ms);
+    ++stats_.ticks;
+    // 5. New poses back into the steering state (reached_goal etc. see the physics result).
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        const Pose p = pose(i);
+        sim_->set_state(agents_[i].id, p.position, p.angle, velocity(i));
+        hash_bytes(hash_, &p.position.x(), sizeof(double));
+        hash_bytes(hash_, &p.position.y(), sizeof(double));
+        hash_bytes(hash_, &p.angle, sizeof(double));
+    }
+    refresh_poses();
+    count_contacts();
+    update_arrivals();
+}
+
+void World::count_contacts() {
+    broad_.pairs(centres_, reach_, 0.0, near_);
+    colliding_.clear();
+    for (const auto& [i, j] : near_)
+        if (outlines_overlap(placed_[static_cast<std::size_t>(i)], placed_[static_cast<std::size_t>(j)]))
+            colliding_.emplace_back(i, j);
+    stats_.exact_collision_ticks += colliding_.size();
+    for (const auto& pr : colliding_) stats_.exact_collision_pairs.insert(pr);
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+        for (std::size_t k = 0; k < obstacle_pieces_.size(); ++k) {
+            if ((centres_[i] - obstacle_centre_[k]).norm() > reach_[i] + obstacle_reach_[k]) continue;
+            if (outlines_overlap(placed_[i], obstacle_pieces_[k])) ++stats_.obstacle_collision_ticks;
+        }
+    // Box2D's own notion of touching (within the skin), reported for comparison only.
+    std::size_t touching = 0;
+    for (b2Contact* c = b2_->world.GetContactList(); c; c = c->GetNext())
+        if (c->IsTouching() && c->GetFixtureA()->GetBody()->GetType() == b2_dynamicBody &&
+            c->GetFixtureB()->GetBody()->GetType() == b2_dynamicBody)
+            ++touching;
+    stats_.skin_contact_ticks += touching;
+}
+
+void World::update_arrivals() {
+    bool all = true;
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        if (stats_.arrival_time[i] < 0.0 && at_goal(i)) stats_.arrival_time[i] = time();
+        all = all && stats_.arrival_time[i] >= 0.0;
+    }
+    if (all && stats_.completion_time < 0.0) stats_.completion_time = time();
+}
+
+}  // namespace matrvo
