@@ -52,9 +52,17 @@ struct Candidate {
     Vec2 normal = Vec2::UnitX();
 };
 
+// Keeps the nearest candidate. Ties (the same point reached from two elements, e.g. both sides
+// of a zero-width hull) keep the normal that faces p most, which is the right sign outside and
+// harmless inside, where every supporting normal faces away from p.
 void consider(Candidate& best, const Vec2& p, const Vec2& q, const Vec2& n) {
     const double d = (p - q).squaredNorm();
-    if (d < best.dist) best = {d, q, n};
+    const double tie = 1e-24 + 1e-12 * d;
+    if (!(best.dist < std::numeric_limits<double>::infinity()) || d < best.dist - tie) {
+        best = {d, q, n};
+    } else if (d <= best.dist + tie && (p - q).dot(n) > (p - best.point).dot(best.normal)) {
+        best = {std::min(d, best.dist), q, n};
+    }
 }
 
 }  // namespace

@@ -33,15 +33,21 @@ int merge(const CircleHullView& b, const CircleHullView& a, Circle* oc, Vec2* on
     // Reference direction: the incoming normal of B's circle 0, so B's edges run from angle
     // (0, 4] with the last edge exactly at 4 (back to the reference).
     const Vec2 ref = b.normal[nb - 1];
-    // -A's circle supporting ref: max of (-a_i) . ref + r_i.
-    int i0 = 0;
-    double best = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < na; ++i) {
-        const double h = -a.circle[i].c.dot(ref) + a.circle[i].r;
-        if (h > best) {
-            best = h;
-            i0 = i;
+    // -A's circle owning ref in its normal interval (a circle may appear several times on a
+    // hull, so the largest support alone is ambiguous). On a tie (ref parallel to an edge of -A)
+    // take the circle after that edge.
+    int i0 = -1;
+    for (int i = 0; i < na && i0 < 0; ++i) {
+        const Vec2 n_in = -a.normal[(i + na - 1) % na], n_out = -a.normal[i];
+        if (in_normal_interval(ref, n_in, n_out) && ccw_pseudo_angle(ref, n_out) >= kTie) i0 = i;
+    }
+    if (i0 < 0) {  // rounding: fall back to the supporting circle
+        double best = -std::numeric_limits<double>::infinity();
+        for (int i = 0; i < na; ++i) {
+            const double h = -a.circle[i].c.dot(ref) + a.circle[i].r;
+            if (h > best) best = h, i0 = i;
         }
+        if (ccw_pseudo_angle(ref, -a.normal[i0]) < kTie) i0 = (i0 + 1) % na;
     }
     constexpr int kMax = 2 * kCircleHullCapacity;
     std::array<double, kMax> ab{}, aa{};

@@ -1,0 +1,119 @@
+// Minkowski sums B (+) (-A) against brute force: the support function of the sum is
+// h_B(n) + h_A(-n), and every difference b - a of points of B and A is contained.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "geometry/minkowski.hpp"
+
+namespace matrvo {
+namespace {
+
+double brute_support(const std::vector<Circle>& cs, const Vec2& n) {
+    double h = -1e300;
+    for (const Circle& c : cs) h = std::max(h, c.c.dot(n) + c.r);
+    return h;
+}
+
+std::vector<Circle> random_circles(std::mt19937& rng, int n, bool zero_radii) {
+    std::uniform_real_distribution<double> pos(-3.0, 3.0), rad(0.0, 1.5), coin(0.0, 1.0);
+    std::vector<Circle> cs;
+    for (int i = 0; i < n; ++i)
+        cs.push_back({Vec2(pos(rng), pos(rng)), zero_radii && coin(rng) < 0.5 ? 0.0 : rad(rng)});
+    return cs;
+}
+
+template <typename Hull>
+void expect_valid_sum(const Hull& m, const std::vector<Circle>& b, const std::vector<Circle>& a,
+                      int trial) {
+    for (int i = 0; i < 360; ++i) {
+        const double ang = 2.0 * M_PI * (i + 0.5) / 360;
+        const Vec2 n(std::cos(ang), std::sin(ang));
+        ASSERT_NEAR(m.support(n), brute_support(b, n) + brute_support(a, -n), 1e-9) << trial;
+    }
+    // Structure: every edge normal supports the sum at both circles it joins.
+    if (m.size() < 2) return;
+    for (int k = 0; k < m.size(); ++k) {
+        const Vec2& n = m.normal(k);
+        const double h = brute_support(b, n) + brute_support(a, -n);
+        ASSERT_NEAR(m.circle(k).c.dot(n) + m.circle(k).r, h, 1e-9) << trial;
+        const Circle& c2 = m.circle((k + 1) % m.size());
+        ASSERT_NEAR(c2.c.dot(n) + c2.r, h, 1e-9) << trial;
+    }
+}
+
+TEST(Minkowski, GeneralSumSupportMatchesBruteForce) {
+    std::mt19937 rng(2024);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const auto b = random_circles(rng, 1 + trial % 7, trial % 3 == 0);
+        const auto a = random_circles(rng, 1 + (trial / 7) % 6, trial % 5 == 0);
+        CircleHull hb, ha, m;
+        ASSERT_TRUE(circle_hull(b, hb));
+        ASSERT_TRUE(circle_hull(a, ha));
+        ASSERT_TRUE(minkowski_difference(hb.view(), ha.view(), m));
+        ASSERT_LE(m.size(), hb.size() + ha.size());
+        expect_valid_sum(m, b, a, trial);
+    }
+}
+
+TEST(Minkowski, TupleFastPathMatchesBruteForce) {
+    std::mt19937 rng(31337);
+    for (int trial = 0; trial < 5000; ++trial) {
+        auto b = random_circles(rng, 2, false);
+        auto a = random_circles(rng, 2, false);
+        if (trial % 10 == 0) b[1] = b[0];                 // one-circle tuple
+        if (trial % 13 == 0) a[1] = a[0];
+        if (trial % 7 == 0) {                             // axis-aligned, parallel edges
+            b[1].c = b[0].c + Vec2(2, 0);
+            b[1].r = b[0].r;
+            a[1].c = a[0].c + Vec2(-1, 0);
+            a[1].r = a[0].r;
+        }
+        TupleSum m;
+        tuple_minkowski_difference(b[0], b[1], a[0], a[1], m);
+        ASSERT_GE(m.size(), 1);
+        expect_valid_sum(m, b, a, trial);
+    }
+}
+
+TEST(Minkowski, ContainsPointDifferences) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    auto hull_point = [&](const std::vector<Circle>& cs) {
+        const Circle& c1 = cs[rng() % cs.size()];
+        const Circle& c2 = cs[rng() % cs.size()];
+        auto disc = [&](const Circle& c) {
+            const double a = 2 * M_PI * u(rng), r = c.r * std::sqrt(u(rng));
+            return Vec2(c.c + r * Vec2(std::cos(a), std::sin(a)));
+        };
+        const double w = u(rng);
+        return Vec2(w * disc(c1) + (1 - w) * disc(c2));
+    };
+    for (int trial = 0; trial < 1000; ++trial) {
+        const auto b = random_circles(rng, 2, trial % 2 == 0);
+        const auto a = random_circles(rng, 2, trial % 3 == 0);
+        TupleSum m;
+        tuple_minkowski_difference(b[0], b[1], a[0], a[1], m);
+        for (int s = 0; s < 20; ++s) {
+            const Vec2 p = hull_point(b) - hull_point(a);
+            ASSERT_LE(signed_distance(m.view(), p), 1e-9) << trial;
+        }
+    }
+}
+
+TEST(Minkowski, KnownSquareSum) {
+    // Unit square (+) -(unit square) is the square [-1, 1]^2.
+    const std::vector<Vec2> sq{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    CircleHull a, m;
+    ASSERT_TRUE(convex_polygon_hull(sq, 0.0, a));
+    ASSERT_TRUE(minkowski_difference(a.view(), a.view(), m));
+    EXPECT_EQ(m.size(), 4);
+    EXPECT_NEAR(signed_distance(m.view(), Vec2(0, 0)), -1.0, 1e-12);
+    EXPECT_NEAR(signed_distance(m.view(), Vec2(2, 0)), 1.0, 1e-12);
+    EXPECT_NEAR(signed_distance(m.view(), Vec2(2, 2)), std::sqrt(2.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace matrvo
