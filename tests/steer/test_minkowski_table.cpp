@@ -1,0 +1,162 @@
+// Precomputed Minkowski-sum tables (paper Sec. 5): every entry contains the exact sum of the two
+// tuples for random relative orientations inside its bin (exact containment of the four circles
+// of the exact sum), entries are tight, the wrong bin is detectably wrong, and lookups put the
+// entry where the agents are.
+#include "steer/minkowski_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "geometry/swept_tuple.hpp"
+
+namespace matrvo {
+namespace {
+
+Ctmat random_ctmat(std::mt19937& rng, int tuples) {
+    std::uniform_real_distribution<double> ux(-2.5, 2.5), uy(-0.8, 0.8), ur(0.1, 0.9);
+    Ctmat m;
+    for (int i = 0; i <= tuples; ++i) m.circles.push_back({Vec2(ux(rng), uy(rng)), ur(rng)});
+    for (int i = 0; i < tuples; ++i) m.tuples.push_back({i, i + 1});
+    return m;
+}
+
+// The four circles of the exact sum B (+) (-A) (paper Sec. 4.2), world frame relative to x_A.
+std::vector<Circle> exact_sum(const Ctmat& a, TupleIndex ta, double ha, const Ctmat& b,
+                              TupleIndex tb, double hb, const Vec2& rel) {
+    std::vector<Circle> out;
+    for (int i : {ta.i, ta.j})
+        for (int j : {tb.i, tb.j}) {
+            const Circle& ca = a.circles[static_cast<size_t>(i)];
+            const Circle& cb = b.circles[static_cast<size_t>(j)];
+            const Vec2 pa = rotate(ca.c, std::cos(ha), std::sin(ha));
+            const Vec2 pb = rotate(cb.c, std::cos(hb), std::sin(hb)) + rel;
+            out.push_back({pb - pa, ca.r + cb.r});
+        }
+    return out;
+}
+
+std::vector<Circle> as_vector(const TableHull& h) {
+    return {h.circles().begin(), h.circles().end()};
+}
+
+TEST(MinkowskiTable, EveryEntryContainsTheExactSumForAnglesInItsBin) {
+    std::mt19937 rng(21);
+    std::vector<Ctmat> shapes{random_ctmat(rng, 1), random_ctmat(rng, 3), random_ctmat(rng, 2)};
+    shapes[0].tuples.push_back({0, 0});  // a one-circle tuple too
+    MinkowskiTable table;
+    for (const Ctmat& s : shapes) table.add_shape(s);
+    ASSERT_EQ(table.bins(), 72);
+
+    std::uniform_real_distribution<double> uf(0.0, 1.0), uh(-10, 10), up(-6, 6);
+    std::size_t checked = 0;
+    for (int sa = 0; sa < 3; ++sa)
+        for (int sb = 0; sb < 3; ++sb)
+            for (int ta = 0; ta < static_cast<int>(shapes[sa].tuples.size()); ++ta)
+                for (int tb = 0; tb < static_cast<int>(shapes[sb].tuples.size()); ++tb)
+                    for (int bin = 0; bin < table.bins(); ++bin) {
+                        const int ka = table.kind(sa, ta), kb = table.kind(sb, tb);
+                        for (int s = 0; s < 3; ++s) {
+                            // Bin edges exactly, then random angles inside.
+                            const double f = s == 0 ? 0.0 : uf(rng);
+                            const double rel = (bin + f) * table.bin_width();
+                            const double ha = uh(rng);
+                            const double hb = ha + rel + (s == 2 ? -2 * kTwoPi : 0.0);
+                            const Vec2 pos(up(rng), up(rng));
+                            TableHull h;
+                            table.lookup(ka, ha, kb, hb, pos, h);
+                            const auto hull = as_vector(h);
+                            for (const Circle& c :
+                                 exact_sum(shapes[sa], shapes[sa].tuples[ta], ha, shapes[sb],
+                                           shapes[sb].tuples[tb], hb, pos))
+                                ASSERT_TRUE(hull_contains_circle(hull, c, 1e-11))
+                                    << "kinds " << ka << "," << kb << " bin " << bin;
+                            ++checked;
+                        }
+                    }
+    EXPECT_GT(checked, 10000u);
+}
+
+TEST(MinkowskiTable, EntriesAreTightAndStoredInHullOrder) {
+    std::mt19937 rng(4);
+    const Ctmat s = random_ctmat(rng, 2);
+    MinkowskiTable table;
+    table.add_shape(s);
+    // Support of an entry exceeds the exact sum at the bin's middle by at most the rotation of
+    // B's far circle by half a bin plus the sagitta (a few centimetres for metre-sized tuples).
+    std::uniform_real_distribution<double> uh(-3, 3);
+    for (int bin = 0; bin < table.bins(); ++bin) {
+        const double rel = (bin + 0.5) * table.bin_width();
+        const double ha = uh(rng);
+        TableHull h;
+        table.lookup(0, ha, 1, ha + rel, Vec2(3, 1), h);
+        const auto exact = exact_sum(s, s.tuples[0], ha, s, s.tuples[1], ha + rel, Vec2(3, 1));
+        const Circle& c1 = s.circles[1];
+        const Circle& c2 = s.circles[2];
+        const double rho = (c1.c - c2.c).norm();  // B = tuple (1, 2): only one circle moves
+        const double slack = 2 * rho * std::sin(table.bin_width() / 2) + 1e-9;
+        for (int k = 0; k < 180; ++k) {
+            const Vec2 n(std::cos(k * M_PI / 90), std::sin(k * M_PI / 90));
+            EXPECT_LE(support(as_vector(h), n), support(exact, n) + slack);
+        }
+        // The stored normals are the tangent normals between consecutive circles: both circles
+        // touch the tangent line with that normal.
+        for (int i = 0; i < h.size() && h.size() > 1; ++i) {
+            const Vec2& nn = h.normal(i);
+            const Circle& c0 = h.circle(i);
+            const Circle& c1 = h.circle((i + 1) % h.size());
+            EXPECT_NEAR(c0.c.dot(nn) + c0.r, c1.c.dot(nn) + c1.r, 1e-9);
+            EXPECT_NEAR(support(as_vector(h), nn), c0.c.dot(nn) + c0.r, 1e-9);
+        }
+    }
+}
+
+// The containment check above can fail: the neighbouring bin's entry misses the exact sum of
+// an elongated tuple.
+TEST(MinkowskiTable, WrongBinDoesNotContainTheSum) {
+    Ctmat bus;
+    bus.circles = {{Vec2(-4.5, 0), 1.2}, {Vec2(4.5, 0), 1.2}};
+    bus.tuples = {{0, 1}};
+    MinkowskiTable table;
+    table.add_shape(bus);
+    const int bin = 10;
+    const double rel = (bin + 0.5) * table.bin_width();
+    const auto entry = table.entry_circles(0, 0, bin + 1);
+    const std::vector<Circle> wrong(entry.begin(), entry.end());
+    // Exact sum in A's frame (h_A = 0) without the pivot translation.
+    const Vec2 pivot = bus.circles[0].c;
+    const auto exact = exact_sum(bus, bus.tuples[0], 0.0, bus, bus.tuples[0], rel,
+                                 -rotate(pivot, std::cos(rel), std::sin(rel)));
+    bool all_inside = true;
+    for (const Circle& c : exact) all_inside = all_inside && hull_contains_circle(wrong, c, 1e-11);
+    EXPECT_FALSE(all_inside);
+    const auto right = table.entry_circles(0, 0, bin);
+    for (const Circle& c : exact)
+        EXPECT_TRUE(hull_contains_circle(std::vector<Circle>(right.begin(), right.end()), c, 1e-11));
+}
+
+TEST(MinkowskiTable, BinsSharingAndMemory) {
+    MinkowskiTableOptions o;
+    o.bin = M_PI / 18;
+    MinkowskiTable table(o);
+    EXPECT_EQ(table.bins(), 36);
+    EXPECT_EQ(table.bin_of(0.0), 0);
+    EXPECT_EQ(table.bin_of(-1e-12), 35);
+    EXPECT_EQ(table.bin_of(kTwoPi + 0.01), 0);
+    EXPECT_EQ(table.bin_of(M_PI / 18 * 3.5), 3);
+    std::mt19937 rng(1);
+    table.add_shape(random_ctmat(rng, 2));
+    const std::size_t one = table.entry_count();
+    EXPECT_EQ(one, 2u * 2u * 36u);
+    table.add_shape(random_ctmat(rng, 3));
+    EXPECT_EQ(table.kind_count(), 5);
+    EXPECT_EQ(table.entry_count(), 5u * 5u * 36u);
+    EXPECT_GT(table.memory_bytes(), table.entry_count() * sizeof(Circle));
+    EXPECT_THROW(MinkowskiTable(MinkowskiTableOptions{0.0, 1}), std::invalid_argument);
+    EXPECT_THROW(table.add_shape(Ctmat{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace matrvo
