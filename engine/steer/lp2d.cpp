@@ -7,6 +7,7 @@ namespace matrvo {
 
 namespace {
 constexpr double kParallel = 1e-9;  // |cross| of unit directions below which lines are parallel
+constexpr double kCoincident = 1e-12;  // m/s: parallel lines this close count as coincident
 
 // How far v lies on the forbidden side of the line (positive = violated).
 inline double penetration(const HalfPlane& l, const Vec2& v) { return cross(l.direction, l.point - v); }
@@ -26,7 +27,7 @@ bool linear_program1(std::span<const HalfPlane> lines, size_t index, double radi
         const double denom = cross(line.direction, lines[i].direction);
         const double numer = cross(lines[i].direction, line.point - lines[i].point);
         if (std::abs(denom) <= kParallel) {
-            if (numer < 0.0) return false;  // parallel and on the forbidden side
+            if (numer < -kCoincident) return false;  // parallel and on the forbidden side
             continue;
         }
         const double t = numer / denom;
