@@ -186,6 +186,8 @@ double tuple_min_radius(const Vec2& c, const Circle& other, const Vec2& p) {
     const Vec2 q = p - other.c;
     const double dist = q.norm();
     if (dist <= other.r) return 0.0;
+    // Already inside the cone from the bare centre: the constraint r >= 0 is the active one.
+    if (tuple_signed_distance(Tuple{Circle{c, 0.0}, other}, p) <= 0.0) return 0.0;
     double best = (p - c).norm();
     // The two tangent lines from p to `other`: outward normals n with n . q = other.r.
     const Vec2 qh = q / dist;

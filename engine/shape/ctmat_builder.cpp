@@ -83,9 +83,9 @@ Ctmat build_ctmat(const Polygon& outline, const CtmatOptions& options) {
         return out;
     }
     const CoverProblem problem = cover_problem(outline, mesh, size);
-    std::vector<Circle> original = circles;
-    optimise_cover(problem, original, circles, edges, 3);
+    std::vector<Circle> original = circles;  // merge_tuples starts every trial from these
     merge_tuples(problem, original, circles, edges, options.max_tuples);
+    optimise_cover(problem, original, circles, edges, 3);
     repair_cover(problem, circles, edges);
     out.circles = circles;
     for (const auto& e : edges) out.tuples.push_back({e[0], e[1]});

@@ -30,6 +30,16 @@ double need(const std::vector<Circle>& circles, const CoverEdge& e, int m, const
     return tuple_min_radius(c, circles[other], p);
 }
 
+// As need(), but puts p at least `margin` inside the tuple: p must lie in the hull of the discs
+// shrunk by margin (radii are floored at margin so the shrunk discs exist).
+double need_inside(const std::vector<Circle>& circles, const CoverEdge& e, int m, const Vec2& c,
+                   const Vec2& p, double margin) {
+    const int other = e[0] == m ? e[1] : e[0];
+    if (other == m) return (p - c).norm() + margin;
+    const Circle& o = circles[other];
+    return tuple_min_radius(c, Circle{o.c, std::max(0.0, o.r - margin)}, p) + margin;
+}
+
 Tuple with_circle(const std::vector<Circle>& circles, const CoverEdge& e, int m, const Circle& cm) {
     return Tuple{e[0] == m ? cm : circles[e[0]], e[1] == m ? cm : circles[e[1]]};
 }
@@ -83,35 +93,61 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
             if (u.empty()) continue;
             std::fill(in_u.begin(), in_u.end(), 0);
             for (int e : u) in_u[e] = 1;
-            // The points m answers for: assigned (nearest tuple) to one of m's tuples and not
-            // already covered by a tuple without m (paper: G_in and G_out of U).
+            // The points m answers for (paper: G_in and G_out of U): those not covered by a
+            // tuple without m that are either covered by one of m's tuples now (they must stay
+            // covered) or uncovered with m the nearer circle of their nearest tuple. Splitting
+            // the uncovered points between a tuple's two circles keeps the first circle visited
+            // from swallowing points its partner can take far more cheaply.
             mine.clear();
             for (int p = 0; p < np; ++p) {
                 int best = 0;
-                bool elsewhere = false;
+                bool elsewhere = false, covered = false;
                 for (int e = 0; e < ne; ++e) {
                     const double d = sd[p * ne + e];
                     if (d < sd[p * ne + best]) best = e;
-                    if (!in_u[e] && d <= 0.0) elsewhere = true;
+                    if (d <= 0.0) (in_u[e] ? covered : elsewhere) = true;
                 }
-                if (in_u[best] && !elsewhere) mine.push_back(p);
+                if (elsewhere || !in_u[best]) continue;
+                if (!covered) {
+                    const CoverEdge& be = edges[best];
+                    const int other = be[0] == m ? be[1] : be[0];
+                    const Vec2& x = problem.points[p];
+                    const double dm = (x - circles[m].c).norm() - circles[m].r;
+                    const double dn = (x - circles[other].c).norm() - circles[other].r;
+                    if (dn < dm) continue;
+                }
+                mine.push_back(p);
             }
-            auto radius_at = [&](const Vec2& c) {
-                double r = 0.0;
-                for (int p : mine) {
-                    double q = std::numeric_limits<double>::infinity();
-                    for (int e : u) q = std::min(q, need(circles, edges[e], m, c, problem.points[p]));
-                    r = std::max(r, q);
-                }
-                return r;
+            auto need_of = [&](int p, const Vec2& c) {
+                double q = std::numeric_limits<double>::infinity();
+                for (int e : u) q = std::min(q, need(circles, edges[e], m, c, problem.points[p]));
+                return q;
             };
             const Circle& o = original[m];
             auto score = [&](const Vec2& c, double r) {
                 const double energy = (c - o.c).squaredNorm() + sq(std::max(0.0, r - o.r));
                 return local_area(circles, edges, u, m, Circle{c, r}) + kEnergyWeight * energy;
             };
+            // Radius at centre c (the largest need, also reporting which point set it). The
+            // score grows with r, so a candidate is rejected as soon as the point that bound the
+            // best candidate already needs a radius scoring worse than the best.
+            int crit = -1;
+            auto radius_at = [&](const Vec2& c, double reject_above, int& arg) {
+                double r = 0.0;
+                arg = -1;
+                if (crit >= 0) {
+                    r = need_of(mine[crit], c);
+                    arg = crit;
+                    if (score(c, r) >= reject_above) return std::numeric_limits<double>::infinity();
+                }
+                for (int k = 0; k < static_cast<int>(mine.size()); ++k) {
+                    const double q = need_of(mine[k], c);
+                    if (q > r) r = q, arg = k;
+                }
+                return r;
+            };
             Vec2 best_c = circles[m].c;
-            double best_r = radius_at(best_c);
+            double best_r = radius_at(best_c, std::numeric_limits<double>::infinity(), crit);
             double best_s = score(best_c, best_r);
             double span = std::max(circles[m].r, 0.02 * problem.size);
             for (int level = 0; level < kLevels; ++level) {
@@ -121,9 +157,11 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
                         // Rays of successive rings are staggered so the web has no blind spokes.
                         const double th = 2.0 * kPi * (ray + 0.5 * (ring % 2)) / kRays;
                         const Vec2 c = centre + (span * ring / kRings) * Vec2(std::cos(th), std::sin(th));
-                        const double r = radius_at(c);
+                        int arg = -1;
+                        const double r = radius_at(c, best_s, arg);
+                        if (!std::isfinite(r)) continue;
                         const double s = score(c, r);
-                        if (s < best_s) best_s = s, best_c = c, best_r = r;
+                        if (s < best_s) best_s = s, best_c = c, best_r = r, crit = arg;
                     }
                 }
                 span /= kShrink;
@@ -138,6 +176,7 @@ bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
                   const std::vector<CoverEdge>& edges) {
     const double margin = kMargin * problem.size;
     const auto inc = incidence(circles.size(), edges);
+    for (Circle& c : circles) c.r = std::max(c.r, 2.0 * margin);
     std::vector<Tuple> tuples = tuples_of(circles, edges);
     std::vector<Interval> ivs;
     for (int iter = 0; iter < 100000; ++iter) {
@@ -168,7 +207,11 @@ bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
             for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
                 for (int m : {edges[e][0], edges[e][1]}) {
                     double r = circles[m].r;
-                    for (const Vec2& x : pts) r = std::max(r, need(circles, edges[e], m, circles[m].c, x) + margin);
+                    for (const Vec2& x : pts)
+                        r = std::max(r, need_inside(circles, edges[e], m, circles[m].c, x, margin));
+                    // Rounding at a boundary can make a piece look uncovered although the
+                    // circle already holds it: always make progress.
+                    if (r <= circles[m].r) r = circles[m].r + margin;
                     const double cost = local_area(circles, edges, inc[m], m, Circle{circles[m].c, r}) -
                                         local_area(circles, edges, inc[m], m, circles[m]);
                     if (cost < best_cost) best_cost = cost, best_m = m, best_r = r;
@@ -225,7 +268,9 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
             for (int side = 0; side < 2; ++side) {
                 const int keep = e[side], drop = e[1 - side];
                 std::vector<CoverEdge> cand_edges = contract(edges, drop, keep);
-                std::vector<Circle> cand = circles;
+                // Re-optimise from the medial circles, not from the grown ones: a grown circle
+                // would trap the search in the previous cover's shape.
+                std::vector<Circle> cand = original;
                 optimise_cover(problem, original, cand, cand_edges, 2);
                 const double a = tuples_union_area(tuples_of(cand, cand_edges), 512);
                 if (a < best_area) {
