@@ -1,0 +1,28 @@
+#pragma once
+// The `fit` heading policy inside a simulation step: the surroundings are the agent's chosen
+// neighbours (their world-frame tuples at their current velocities) and the obstacle edges within
+// reach, read from the step's ConstraintFrame (previous state only, so the result does not depend
+// on agent order or threads).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shape/width_table.hpp"
+#include "steer/constraints_frame.hpp"
+#include "steer/heading_fit.hpp"
+
+namespace matrvo {
+
+struct FrameFitScratch {
+    std::vector<FitPiece> pieces;
+    HeadingFitScratch fit;
+};
+
+// New heading of agent a for new velocity v (paper Sec. 6); `rest_heading` is the heading it
+// returns to when that fits.
+double fit_heading(const ConstraintFrame& f, std::uint32_t a,
+                   std::span<const std::uint32_t> neighbours, const WidthTable& width,
+                   double rest_heading, const Vec2& v, double max_turn_rate,
+                   FrameFitScratch& scratch);
+
+}  // namespace matrvo
