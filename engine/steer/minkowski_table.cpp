@@ -72,6 +72,10 @@ int MinkowskiTable::add_shape(const Ctmat& ctmat) {
     for (int a = 0; a < kind_count(); ++a)
         for (int b = 0; b < kind_count(); ++b)
             if (a >= old_kinds || b >= old_kinds) build_pair(a, b);
+    // Tables are read-only from here on: keep only what they use.
+    offset_.shrink_to_fit();
+    circle_.shrink_to_fit();
+    normal_.shrink_to_fit();
     return shape;
 }
 
