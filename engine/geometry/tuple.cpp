@@ -182,6 +182,101 @@ bool tuples_cover_boundary(std::span<const Tuple> tuples, const Polygon& poly, d
     return true;
 }
 
+Vec2 tuple_outward_normal(const Tuple& t, const Vec2& p) {
+    const TupleFrame f = frame_of(t);
+    if (f.disc) {
+        const Vec2 d = p - f.big.c;
+        return d.norm() > 0.0 ? Vec2(d.normalized()) : Vec2::UnitX();
+    }
+    const Vec2 rel = p - f.c1;
+    const double x = rel.dot(f.u);
+    const double yr = cross(f.u, rel);
+    const double y = std::abs(yr);
+    const double lambda = x * f.k - y * f.s;
+    Vec2 local;
+    if (lambda < 0.0) local = Vec2(x, y);
+    else if (lambda > f.d * f.k) local = Vec2(x - f.d, y);
+    else local = Vec2(f.s, f.k);
+    if (local.norm() == 0.0) local = Vec2(-1.0, 0.0);
+    local.normalize();
+    if (yr < 0.0) local.y() = -local.y();
+    return local.x() * f.u + local.y() * perp(f.u);
+}
+
+namespace {
+
+// Boundary pieces as full circles and full tangent lines (point + unit direction).
+void boundary_supports(const Tuple& t, std::vector<Circle>& circles,
+                       std::vector<std::array<Vec2, 2>>& lines) {
+    circles.clear();
+    lines.clear();
+    const TupleFrame f = frame_of(t);
+    if (f.disc) {
+        circles.push_back(f.big);
+        return;
+    }
+    circles.push_back(t.a);
+    circles.push_back(t.b);
+    const auto tp = tuple_tangent_points(t);
+    for (const auto& [p, q] : {std::pair{tp->a1, tp->b1}, std::pair{tp->a2, tp->b2}}) {
+        if ((q - p).norm() > 0.0) lines.push_back({p, (q - p).normalized()});
+    }
+}
+
+void circle_circle(const Circle& a, const Circle& b, std::vector<Vec2>& out) {
+    const Vec2 d = b.c - a.c;
+    const double dist = d.norm();
+    if (dist == 0.0 || dist > a.r + b.r || dist < std::abs(a.r - b.r)) return;
+    const double x = (dist * dist + a.r * a.r - b.r * b.r) / (2 * dist);
+    const double h = std::sqrt(std::max(0.0, a.r * a.r - x * x));
+    const Vec2 u = d / dist;
+    out.push_back(a.c + x * u + h * perp(u));
+    out.push_back(a.c + x * u - h * perp(u));
+}
+
+void circle_line(const Circle& c, const std::array<Vec2, 2>& l, std::vector<Vec2>& out) {
+    const Vec2 m = l[0] - c.c;
+    const double b = m.dot(l[1]);
+    const double disc = b * b - (m.squaredNorm() - c.r * c.r);
+    if (disc < 0.0) return;
+    const double s = std::sqrt(disc);
+    out.push_back(l[0] + (-b + s) * l[1]);
+    out.push_back(l[0] + (-b - s) * l[1]);
+}
+
+void line_line(const std::array<Vec2, 2>& a, const std::array<Vec2, 2>& b, std::vector<Vec2>& out) {
+    const double den = cross(a[1], b[1]);
+    if (den == 0.0) return;
+    out.push_back(a[0] + (cross(b[0] - a[0], b[1]) / den) * a[1]);
+}
+
+}  // namespace
+
+std::vector<Vec2> tuple_boundary_crossings(const Tuple& a, const Tuple& b) {
+    std::vector<Circle> ca, cb;
+    std::vector<std::array<Vec2, 2>> la, lb;
+    boundary_supports(a, ca, la);
+    boundary_supports(b, cb, lb);
+    std::vector<Vec2> cand;
+    for (const Circle& x : ca) {
+        for (const Circle& y : cb) circle_circle(x, y, cand);
+        for (const auto& l : lb) circle_line(x, l, cand);
+    }
+    for (const auto& l : la) {
+        for (const Circle& y : cb) circle_line(y, l, cand);
+        for (const auto& m : lb) line_line(l, m, cand);
+    }
+    double scale = 0.0;
+    for (const Circle* c : {&a.a, &a.b, &b.a, &b.b}) scale = std::max(scale, c->c.norm() + c->r);
+    const double tol = 1e-9 * std::max(scale, 1e-300);
+    std::vector<Vec2> out;
+    for (const Vec2& p : cand) {
+        if (std::abs(tuple_signed_distance(a, p)) <= tol && std::abs(tuple_signed_distance(b, p)) <= tol)
+            out.push_back(p);
+    }
+    return out;
+}
+
 double tuple_min_radius(const Vec2& c, const Circle& other, const Vec2& p) {
     const Vec2 q = p - other.c;
     const double dist = q.norm();

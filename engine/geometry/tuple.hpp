@@ -55,6 +55,13 @@ bool tuples_cover_segment(std::span<const Tuple> tuples, const Vec2& p, const Ve
 // Every vertex and every point of every edge of the closed polygon lies in the union.
 bool tuples_cover_boundary(std::span<const Tuple> tuples, const Polygon& poly, double tol = 0.0);
 
+// Outward unit normal of the tuple's boundary nearest to p (gradient of the signed distance).
+Vec2 tuple_outward_normal(const Tuple& t, const Vec2& p);
+
+// Points where the boundaries of two tuples cross (within a relative tolerance). Used to find
+// holes in a union: a hole's boundary always has such a corner.
+std::vector<Vec2> tuple_boundary_crossings(const Tuple& a, const Tuple& b);
+
 // Smallest radius r >= 0 such that p lies in hull(D(c, r), other). Closed form: at the optimum p
 // is on the boundary, either on the arc of the new disc (r = |p - c|) or on an outer tangent
 // segment through p (r = distance from c to a tangent line from p to `other`).

@@ -48,6 +48,7 @@ std::vector<Vec2> sample_boundary(const Polygon& poly, double spacing) {
 CoverProblem cover_problem(const Polygon& outline, const CdtMesh& mesh, double size) {
     CoverProblem pr;
     pr.size = size;
+    pr.outline = outline;
     pr.points = mesh.points;
     for (const auto& t : mesh.tris)
         pr.points.push_back((mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0);

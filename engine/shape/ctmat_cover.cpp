@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "geometry/polygon.hpp"
+
 namespace matrvo {
 namespace {
 
@@ -172,6 +174,77 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
     }
 }
 
+namespace {
+
+// Cheapest growth of one circle that puts x at least `margin` inside one of its tuples.
+void grow_to_cover(const std::vector<CoverEdge>& edges, const std::vector<std::vector<int>>& inc,
+                   const Vec2* pts, int npts, double margin, std::vector<Circle>& circles) {
+    int best_m = -1;
+    double best_r = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+        for (int m : {edges[e][0], edges[e][1]}) {
+            double r = circles[m].r;
+            for (int k = 0; k < npts; ++k)
+                r = std::max(r, need_inside(circles, edges[e], m, circles[m].c, pts[k], margin));
+            // Rounding at a boundary can make a piece look uncovered although the circle
+            // already holds it: always make progress.
+            if (r <= circles[m].r) r = circles[m].r + margin;
+            const double cost = local_area(circles, edges, inc[m], m, Circle{circles[m].c, r}) -
+                                local_area(circles, edges, inc[m], m, circles[m]);
+            if (cost < best_cost) best_cost = cost, best_m = m, best_r = r;
+        }
+    }
+    if (best_m >= 0) circles[best_m].r = best_r;
+}
+
+bool cover_holes(const CoverProblem& problem, std::vector<Circle>& circles,
+                 const std::vector<CoverEdge>& edges, const std::vector<std::vector<int>>& inc,
+                 std::vector<Tuple>& tuples, double margin) {
+    if (problem.outline.size() < 3) return false;
+    const double eps = 1e-7 * problem.size;
+    bool changed = false;
+    for (std::size_t i = 0; i < tuples.size(); ++i) {
+        for (std::size_t j = i + 1; j < tuples.size(); ++j) {
+            for (const Vec2& x : tuple_boundary_crossings(tuples[i], tuples[j])) {
+                const Vec2 w = tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
+                if (w.norm() < 1e-9) continue;
+                const Vec2 probe = x + eps * w.normalized();
+                if (!contains_point(problem.outline, probe)) continue;
+                bool covered = false;
+                for (const Tuple& t : tuples) covered = covered || tuple_signed_distance(t, probe) <= 0.0;
+                if (covered) continue;
+                // Cover the hole's whole chord along the probe direction at once, so that a
+                // long thin hole does not take many small steps.
+                const Vec2 far = x + problem.size * w.normalized();
+                double chord = 1.0;
+                for (const Tuple& t : tuples) {
+                    if (const auto iv = tuple_segment_interval(t, probe, far); iv && iv->lo > 0.0)
+                        chord = std::min(chord, iv->lo);
+                }
+                // ... but never beyond the outline: outside it nothing needs covering.
+                const Vec2 dir = far - probe;
+                const Polygon& ol = problem.outline;
+                for (std::size_t k = 0; k < ol.size(); ++k) {
+                    const Vec2 a = ol[k], e = ol[(k + 1) % ol.size()] - a;
+                    const double den = cross(dir, e);
+                    if (den == 0.0) continue;
+                    const double s_ray = cross(a - probe, e) / den;
+                    const double s_edge = cross(a - probe, dir) / den;
+                    if (s_ray > 0.0 && s_edge >= 0.0 && s_edge <= 1.0) chord = std::min(chord, s_ray);
+                }
+                const Vec2 pts[3] = {probe, probe + chord * (far - probe),
+                                     probe + 0.5 * chord * (far - probe)};
+                grow_to_cover(edges, inc, pts, 3, margin, circles);
+                tuples = tuples_of(circles, edges);
+                changed = true;
+            }
+        }
+    }
+    return changed;
+}
+
+}  // namespace
+
 bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
                   const std::vector<CoverEdge>& edges) {
     const double margin = kMargin * problem.size;
@@ -202,26 +275,11 @@ bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
             if (g0 < 0.0) g0 = reach;
             const Vec2 pts[3] = {p + g0 * (q - p), p + g1 * (q - p), p + 0.5 * (g0 + g1) * (q - p)};
             // Cheapest single-circle growth that puts the whole piece into one tuple.
-            int best_m = -1;
-            double best_r = 0.0, best_cost = std::numeric_limits<double>::infinity();
-            for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
-                for (int m : {edges[e][0], edges[e][1]}) {
-                    double r = circles[m].r;
-                    for (const Vec2& x : pts)
-                        r = std::max(r, need_inside(circles, edges[e], m, circles[m].c, x, margin));
-                    // Rounding at a boundary can make a piece look uncovered although the
-                    // circle already holds it: always make progress.
-                    if (r <= circles[m].r) r = circles[m].r + margin;
-                    const double cost = local_area(circles, edges, inc[m], m, Circle{circles[m].c, r}) -
-                                        local_area(circles, edges, inc[m], m, circles[m]);
-                    if (cost < best_cost) best_cost = cost, best_m = m, best_r = r;
-                }
-            }
-            if (best_m < 0) return false;
-            circles[best_m].r = best_r;
+            grow_to_cover(edges, inc, pts, 3, margin, circles);
             tuples = tuples_of(circles, edges);
             changed = true;
         }
+        if (!changed) changed = cover_holes(problem, circles, edges, inc, tuples, margin);
         if (!changed) return true;
     }
     return false;

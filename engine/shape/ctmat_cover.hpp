@@ -18,6 +18,7 @@ struct CoverProblem {
     // repaired exactly at the end.
     std::vector<std::array<Vec2, 2>> segments;
     double size = 1.0;          // the shape's diameter, sets search steps and margins
+    Polygon outline;            // for the hole search of repair_cover
 };
 
 std::vector<Tuple> tuples_of(const std::vector<Circle>& circles, const std::vector<CoverEdge>& edges);
@@ -33,6 +34,10 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
 // Exact repair: every problem segment is checked against the union of tuples (interval
 // arithmetic per tuple); each uncovered piece is put inside the tuple whose growth costs the
 // least area by enlarging one of its circles. Radii only grow, so covered pieces stay covered.
+// Then holes: a hole of the union inside the outline is bounded by tuple boundaries and so has a
+// corner where two of them cross; just outside both tuples at every such crossing (1e-7 of the
+// size away, along the sum of the two outward normals) a probe inside the outline must be
+// covered, else it is added like an uncovered piece. Both steps repeat until nothing changes.
 // Returns false only if the iteration cap was hit (never observed).
 bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
                   const std::vector<CoverEdge>& edges);
