@@ -1,0 +1,87 @@
+#pragma once
+// The front end's frame loop: an OSMesa context, Dear ImGui, the scene renderer and the editor.
+// Frames are shown in an SDL window when a display exists; otherwise (or with `headless`) they
+// stay off-screen (SDL's dummy driver) and input comes from a session script.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ui/editor.hpp"
+#include "ui/input_event.hpp"
+#include "ui/session.hpp"
+
+namespace matrvo::render {
+class GlContext;
+class SceneRenderer;
+class ImguiRenderer;
+}  // namespace matrvo::render
+
+namespace matrvo::ui {
+
+struct AppOptions {
+    std::filesystem::path scenario;
+    int width = 1280;
+    int height = 720;
+    bool headless = false;   // never open a window even if a display exists
+    bool panels = true;      // draw the ImGui panels
+    int threads = 1;
+    std::filesystem::path out_dir = ".";  // screenshots of sessions
+    std::filesystem::path shapes_dir;     // empty: the shipped assets/shapes
+    std::filesystem::path shader_dir;     // empty: the shipped shaders/
+};
+
+struct FrameTiming {
+    double scene_ms = 0.0;  // scene renderer, including glFinish
+    double ui_ms = 0.0;     // ImGui build + draw
+    double total_ms = 0.0;
+};
+
+class App {
+public:
+    explicit App(const AppOptions& options);  // throws InputError / ShaderError / runtime_error
+    ~App();
+
+    // Renders one frame after applying `events` (in order). Returns its timing.
+    FrameTiming frame(const std::vector<InputEvent>& events = {});
+    // Plays a session script through the UI. Returns the number of failed steps (saves that
+    // failed); messages go to `log`.
+    int play(const Session& session, std::ostream& log);
+    // Live loop in the SDL window until it is closed; records input if `record` is set.
+    void run_window(const std::optional<std::filesystem::path>& record);
+    bool has_window() const { return window_ != nullptr; }
+
+    // Pixels of the last frame, top row first, RGBA.
+    const std::vector<std::uint8_t>& pixels();
+    void screenshot(const std::filesystem::path& file);
+    Editor& editor() { return *editor_; }
+    int width() const { return options_.width; }
+    int height() const { return options_.height; }
+    double time() const { return frames_ / 30.0; }
+
+private:
+    void apply(const InputEvent& e);
+    Vec2 resolve(const Target& t) const;
+    void present();
+
+    AppOptions options_;
+    std::unique_ptr<render::GlContext> gl_;
+    void* imgui_ = nullptr;  // ImGuiContext
+    std::unique_ptr<render::SceneRenderer> scene_;
+    std::unique_ptr<render::ImguiRenderer> ui_;
+    std::unique_ptr<Editor> editor_;
+    void* window_ = nullptr;    // SDL_Window
+    void* renderer_ = nullptr;  // SDL_Renderer
+    void* texture_ = nullptr;   // SDL_Texture
+    bool sdl_ = false;
+    long frames_ = 0;
+    std::vector<int> keys_up_;  // keys to release on the next frame
+    Vec2 mouse_ = Vec2(-1, -1);
+};
+
+// The path of the shipped default shape library and shader directory.
+std::filesystem::path default_shapes_dir();
+
+}  // namespace matrvo::ui

@@ -1,0 +1,73 @@
+// `sandbox edit SCENARIO.json [--script SESSION.json] [--out DIR] [--record-session FILE]`:
+// the scenario editor. In a window when a display exists; otherwise off-screen, driven by the
+// session script (screenshots go to --out).
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "command.hpp"
+#include "geometry/input_error.hpp"
+#include "ui/app.hpp"
+#include "ui/frame_size.hpp"
+#include "ui/session.hpp"
+
+namespace {
+
+struct EditArgs {
+    std::string scenario, script, out = ".", record, size = "1280x720";
+    int threads = 1;
+    bool headless = false;
+};
+
+int run_edit(const EditArgs& a) {
+    using namespace matrvo;
+    const auto [w, h] = ui::parse_frame_size(a.size);
+    std::optional<ui::Session> session;
+    if (!a.script.empty()) session = ui::load_session(a.script);  // bad script: exit 2 early
+    std::error_code ec;
+    std::filesystem::create_directories(a.out, ec);
+    if (!std::filesystem::is_directory(a.out))
+        throw InputError(a.out, "--out", "cannot create the output directory");
+    ui::AppOptions o;
+    o.scenario = a.scenario;
+    o.width = w;
+    o.height = h;
+    o.headless = a.headless;
+    o.threads = a.threads;
+    o.out_dir = a.out;
+    ui::App app(o);
+    int failures = 0;
+    if (session) failures = app.play(*session, std::cout);
+    if (app.has_window()) {
+        std::cout << "editor window open (F12: screenshot into " << a.out << ")\n";
+        app.run_window(a.record.empty() ? std::nullopt
+                                        : std::optional<std::filesystem::path>(a.record));
+        if (!a.record.empty()) std::cout << "recorded session " << a.record << "\n";
+    } else {
+        if (!a.record.empty())
+            std::cerr << "note: no display, nothing to record (--record-session ignored)\n";
+        if (!session) {
+            const auto file = std::filesystem::path(a.out) / "edit.png";
+            app.frame();
+            app.screenshot(file);
+            std::cout << "no display: wrote " << file.string()
+                      << " (pass --script SESSION.json to drive the editor off-screen)\n";
+        }
+    }
+    return failures > 0 ? 1 : 0;
+}
+
+matrvo::cli::Register reg([](CLI::App& app) {
+    auto args = std::make_shared<EditArgs>();
+    auto* sub = app.add_subcommand("edit", "Scenario editor (window, or off-screen with a script)");
+    sub->add_option("scenario", args->scenario, "Scenario JSON")->required();
+    sub->add_option("--script", args->script, "Session script to replay through the UI");
+    sub->add_option("--out", args->out, "Directory for screenshots (default .)");
+    sub->add_option("--record-session", args->record, "Record live input to this session file");
+    sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
+    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_flag("--headless", args->headless, "Never open a window");
+    sub->callback([args] { matrvo::cli::exit_code() = run_edit(*args); });
+});
+
+}  // namespace

@@ -1,0 +1,71 @@
+// `sandbox shot SCENARIO.json --out FILE.png [--step N] [--size WxH]`: one picture of a scenario
+// (after N simulation steps), rendered off-screen with the editor's panels.
+#include <filesystem>
+#include <iostream>
+
+#include "command.hpp"
+#include "geometry/input_error.hpp"
+#include "ui/app.hpp"
+#include "ui/frame_size.hpp"
+
+namespace {
+
+struct ShotArgs {
+    std::string scenario, out, size = "1280x720";
+    int steps = 0;
+    int repeat = 1;
+    int threads = 1;
+    bool no_panels = false;
+};
+
+int run_shot(const ShotArgs& a) {
+    using namespace matrvo;
+    const auto [w, h] = ui::parse_frame_size(a.size);
+    if (a.steps < 0) throw InputError("", "--step", "must be >= 0");
+    if (a.repeat < 1) throw InputError("", "--repeat", "must be >= 1");
+    const std::filesystem::path out = a.out;
+    if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
+        throw InputError(out.string(), "--out", "directory does not exist");
+    ui::AppOptions o;
+    o.scenario = a.scenario;
+    o.width = w;
+    o.height = h;
+    o.headless = true;
+    o.panels = !a.no_panels;
+    o.threads = a.threads;
+    ui::App app(o);
+    for (int i = 0; i < a.steps; ++i) app.editor().step_once();
+    app.frame();  // panels computed once with the final state, then drawn
+    double scene = 0, total = 0;
+    for (int i = 0; i < a.repeat; ++i) {
+        const ui::FrameTiming t = app.frame();
+        scene += t.scene_ms;
+        total += t.total_ms;
+    }
+    try {
+        app.screenshot(out);
+    } catch (const std::runtime_error& e) {
+        throw InputError(out.string(), "--out", e.what());
+    }
+    const auto& st = app.editor().runner().stats();
+    std::cout << "wrote " << out.string() << " (" << w << "x" << h << ", " << st.agents
+              << " agents, t = " << st.time << " s)\n"
+              << "frame: " << total / a.repeat << " ms (scene " << scene / a.repeat
+              << " ms) mean of " << a.repeat << "\n";
+    return 0;
+}
+
+matrvo::cli::Register reg([](CLI::App& app) {
+    auto args = std::make_shared<ShotArgs>();
+    auto* sub = app.add_subcommand("shot", "Render one picture of a scenario (off-screen)");
+    sub->add_option("scenario", args->scenario, "Scenario JSON")->required();
+    sub->add_option("--out", args->out, "PNG file to write")->required();
+    sub->add_option("--step", args->steps, "Simulation steps before the picture (default 0)");
+    sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
+    sub->add_option("--repeat", args->repeat, "Render this many frames and report the mean time");
+    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_flag("--no-panels", args->no_panels, "Scene only, without the editor panels");
+    sub->callback([args] { matrvo::cli::exit_code() = run_shot(*args); });
+});
+
+}  // namespace
