@@ -17,7 +17,7 @@ std::optional<Circle> circumcircle(const Vec2& a, const Vec2& b, const Vec2& c) 
     out.c = a + o;
     // The largest of the three distances, so that the rounded circle really passes through or
     // around every vertex.
-    out.r = std::max({o.norm(), (b - out.c).norm(), (c - out.c).norm()});
+    out.r = std::max({(a - out.c).norm(), (b - out.c).norm(), (c - out.c).norm()});
     return out;
 }
 
