@@ -12,6 +12,8 @@ namespace matrvo {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Width above the minimum accepted as "slimmest" (m), so the target is an interval, not a point.
+constexpr double kSlimSlack = 0.02;
 
 double wrap_pi(double a) {
     a = std::fmod(a + M_PI, kTwoPi);
@@ -45,12 +47,16 @@ double reach(std::span<const Circle> c0, std::span<const Circle> c1, double h, c
 
 }  // namespace
 
-double clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, double s_max,
-                       std::span<const FitPiece> pieces,
-                       std::vector<std::pair<double, double>>& blocked) {
+namespace {
+
+// The lateral extents of the pieces (or of the obstacles only) inside the window.
+void collect_blocked(const Vec2& position, const Vec2& dir, double s_min, double s_max,
+                     std::span<const FitPiece> pieces, bool obstacles_only,
+                     std::vector<std::pair<double, double>>& blocked) {
     blocked.clear();
     const Vec2 lat = perp(dir);
     for (const FitPiece& p : pieces) {
+        if (obstacles_only && p.agent) continue;
         // hull(c0, c1) is the union of the discs with centre and radius interpolated linearly
         // (t in [0, 1]); keep the discs whose extent along dir meets [s_min, s_max].
         const Vec2 x0 = p.c0.c - position, x1 = p.c1.c - position;
@@ -65,18 +71,22 @@ double clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, doub
         };
         blocked.emplace_back(std::min(at(t0, -1), at(t1, -1)), std::max(at(t0, 1), at(t1, 1)));
     }
-    if (blocked.empty()) return kInf;
-    std::sort(blocked.begin(), blocked.end());
+}
 
-    // Walk the gaps between merged blocked intervals; keep the one nearest to lateral 0.
-    double best_width = 0.0, best_dist = kInf;
+struct Gap {
+    double width = kInf;
+    double dist = 0.0;  // from lateral 0 to the gap (0: the gap contains the line)
+};
+
+// The free gap between merged blocked intervals nearest to lateral 0 (the wider on a tie).
+Gap nearest_gap(std::vector<std::pair<double, double>>& blocked) {
+    if (blocked.empty()) return {};
+    std::sort(blocked.begin(), blocked.end());
+    Gap best{0.0, kInf};
     auto gap = [&](double lo, double hi) {
         const double dist = 0.0 < lo ? lo : (0.0 > hi ? -hi : 0.0);
         const double w = hi - lo;
-        if (dist < best_dist || (dist == best_dist && w > best_width)) {
-            best_dist = dist;
-            best_width = w;
-        }
+        if (dist < best.dist || (dist == best.dist && w > best.width)) best = {w, dist};
     };
     double hi = blocked[0].second;
     gap(-kInf, blocked[0].first);
@@ -85,7 +95,21 @@ double clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, doub
         hi = std::max(hi, blocked[i].second);
     }
     gap(hi, kInf);
-    return best_width;
+    return best;
+}
+
+}  // namespace
+
+Clearance clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, double s_max,
+                          std::span<const FitPiece> pieces,
+                          std::vector<std::pair<double, double>>& blocked) {
+    collect_blocked(position, dir, s_min, s_max, pieces, false, blocked);
+    const Gap all = nearest_gap(blocked);
+    if (all.dist == 0.0) return {all.width, false};
+    collect_blocked(position, dir, s_min, s_max, pieces, true, blocked);
+    const Gap fixed = nearest_gap(blocked);
+    if (fixed.dist == 0.0 && std::isfinite(fixed.width)) return {0.5 * fixed.width, true};
+    return {all.width, false};
 }
 
 bool turn_is_clear(std::span<const Circle> tuple_c0, std::span<const Circle> tuple_c1,
@@ -128,11 +152,12 @@ HeadingFitResult heading_fit(const FitAgent& agent, std::span<const FitPiece> pi
     HeadingFitResult res;
     res.heading = res.target = agent.heading;
     res.clearance = kInf;
-    const double speed = agent.velocity.norm();
-    if (speed < params.min_speed || agent.width == nullptr || agent.width->empty() ||
+    const Vec2 travel_v = agent.travel.norm() >= params.min_speed ? agent.travel : agent.velocity;
+    const double speed = std::max(travel_v.norm(), agent.velocity.norm());
+    if (travel_v.norm() < params.min_speed || agent.width == nullptr || agent.width->empty() ||
         agent.tuple_c0.empty())
         return res;
-    const Vec2 dir = agent.velocity / speed;
+    const Vec2 dir = travel_v.normalized();
     const double travel = std::atan2(dir.y(), dir.x());
 
     // The window along the travel direction: from the back of the body to its front plus the
@@ -140,13 +165,18 @@ HeadingFitResult heading_fit(const FitAgent& agent, std::span<const FitPiece> pi
     const double back = reach(agent.tuple_c0, agent.tuple_c1, agent.heading, -dir);
     const double front = reach(agent.tuple_c0, agent.tuple_c1, agent.heading, dir);
     const double ahead = std::max(params.min_lookahead, speed * params.lookahead_time);
-    res.clearance =
+    const Clearance c =
         clearance_ahead(agent.position, dir, -back, front + ahead, pieces, scratch.blocked);
-    const double room = res.clearance - params.margin;
+    res.clearance = c.width;
+    res.shared = c.shared;
+    const WidthTable& w = *agent.width;
+    double room = c.width - params.margin;
+    // Agents that must pass each other in a gap turn to (nearly) their slimmest, leaving the
+    // rest of the gap for passing, rather than to the least turn that fills their half.
+    if (c.shared && room >= w.min_width()) room = std::min(room, w.min_width() + kSlimSlack);
 
     // Rest heading if it fits; else keep the current heading if it fits; else the smallest
     // turn from the current heading whose width fits; if nothing fits, keep the heading.
-    const WidthTable& w = *agent.width;
     if (w.width(travel - agent.rest_heading) <= room) {
         res.target = agent.rest_heading;
     } else if (w.width(travel - agent.heading) > room) {

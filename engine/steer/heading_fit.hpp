@@ -21,10 +21,11 @@ namespace matrvo {
 struct FitPiece {
     Circle c0, c1;                  // hull(c0, c1), world frame
     Vec2 velocity = Vec2::Zero();   // zero for obstacles
+    bool agent = false;             // a neighbour's tuple (it can make room), not an obstacle
 };
 
 struct HeadingFitParams {
-    double lookahead_time = 2.0;   // s: the clearance is measured over |v| * this ahead of the body
+    double lookahead_time = 3.0;   // s: the clearance is measured over |v| * this ahead of the body
     double min_lookahead = 1.0;    // m: ... and at least this far
     double margin = 0.05;          // m: the width must fit the clearance with this to spare
     double max_turn_rate = 1.0;    // rad/s
@@ -40,6 +41,9 @@ struct FitAgent {
     Vec2 position = Vec2::Zero();
     double heading = 0.0;
     Vec2 velocity = Vec2::Zero();  // the new velocity chosen by the steering method
+    // Direction of travel for the clearance (e.g. the preferred velocity when the new velocity
+    // is nearly zero because the way is blocked); zero: the velocity's.
+    Vec2 travel = Vec2::Zero();
     // The heading the agent settles back to when it fits (its current heading for "keep
     // heading"; its initial heading to turn back after a gap).
     double rest_heading = 0.0;
@@ -49,6 +53,7 @@ struct HeadingFitResult {
     double heading = 0.0;      // heading to apply this step
     double target = 0.0;       // heading the agent turns toward
     double clearance = 0.0;    // free gap ahead (m); +infinity when unbounded
+    bool shared = false;       // the way is blocked by agents: clearance is half the static gap
     bool reduced = false;      // the sweep check shortened the turn
     bool refused = false;      // the sweep check refused any turn
 };
@@ -64,9 +69,16 @@ HeadingFitResult heading_fit(const FitAgent& agent, std::span<const FitPiece> pi
 // Width of the free lateral gap around the line through `position` along unit `dir`, left by the
 // parts of the pieces whose extent along `dir` (from `position`) meets [s_min, s_max]. When the
 // line itself is blocked, the nearest gap. +infinity when the gap is unbounded on a side.
-double clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, double s_max,
-                       std::span<const FitPiece> pieces,
-                       std::vector<std::pair<double, double>>& blocked);
+// When only agents block the line and the obstacles leave a gap around it, the agents have to
+// pass each other in that gap: the clearance is then half of it, and `shared` is set
+// (reciprocity, as in ORCA: each takes half).
+struct Clearance {
+    double width = 0.0;
+    bool shared = false;
+};
+Clearance clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, double s_max,
+                          std::span<const FitPiece> pieces,
+                          std::vector<std::pair<double, double>>& blocked);
 
 // True if the agent's tuples, turned about `position` from heading h0 to h1 while moving at
 // `velocity` for dt, keep a separation > clearance from every piece moving at its own velocity.

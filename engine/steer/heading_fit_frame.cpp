@@ -7,8 +7,8 @@ namespace matrvo {
 
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
                    std::span<const std::uint32_t> neighbours, const WidthTable& width,
-                   double rest_heading, const Vec2& v, double max_turn_rate,
-                   FrameFitScratch& scratch) {
+                   double rest_heading, const Vec2& v, const Vec2& preferred,
+                   double max_turn_rate, FrameFitScratch& scratch) {
     HeadingFitParams params;
     params.max_turn_rate = max_turn_rate;
     const ShapeKind& k = f.kinds[f.kind[a]];
@@ -19,9 +19,10 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     pieces.clear();
     for (std::uint32_t b : neighbours)
         for (std::uint32_t t = f.tuple_begin[b]; t < f.tuple_begin[b + 1]; ++t)
-            pieces.push_back({f.t0[t], f.t1[t], f.vel[b]});
-    const double reach = f.bound[a].r + params.margin +
-                         std::max(params.min_lookahead, v.norm() * params.lookahead_time);
+            pieces.push_back({f.t0[t], f.t1[t], f.vel[b], true});
+    const double speed = std::max(v.norm(), preferred.norm());
+    const double reach =
+        f.bound[a].r + params.margin + std::max(params.min_lookahead, speed * params.lookahead_time);
     for (const ObstacleEdge& e : f.edges)
         if ((e.bound.c - f.bound[a].c).norm() - e.bound.r <= reach)
             pieces.push_back({{e.p, 0.0}, {e.q, 0.0}, Vec2::Zero()});
@@ -33,6 +34,8 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     agent.position = f.pos[a];
     agent.heading = f.heading[a];
     agent.velocity = v;
+    // Moving with purpose: the velocity's direction; nearly stopped: where it wants to go.
+    if (v.norm() < 0.05 * f.max_speed[a]) agent.travel = preferred;
     // The rest heading as the equivalent angle nearest to the current heading.
     agent.rest_heading = f.heading[a] + std::remainder(rest_heading - f.heading[a], 2 * M_PI);
     const HeadingFitResult r = heading_fit(agent, pieces, f.dt, params, scratch.fit);

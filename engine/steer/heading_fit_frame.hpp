@@ -19,10 +19,11 @@ struct FrameFitScratch {
 };
 
 // New heading of agent a for new velocity v (paper Sec. 6); `rest_heading` is the heading it
-// returns to when that fits.
+// returns to when that fits; `preferred` (the preferred velocity) gives the direction of travel
+// when v is nearly zero because the way is blocked.
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
                    std::span<const std::uint32_t> neighbours, const WidthTable& width,
-                   double rest_heading, const Vec2& v, double max_turn_rate,
-                   FrameFitScratch& scratch);
+                   double rest_heading, const Vec2& v, const Vec2& preferred,
+                   double max_turn_rate, FrameFitScratch& scratch);
 
 }  // namespace matrvo

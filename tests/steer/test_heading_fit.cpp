@@ -45,18 +45,30 @@ double exact_separation(const Capsule& a, const Vec2& p, double h,
 TEST(ClearanceAhead, DoorHallwayAndBlockedLine) {
     std::vector<std::pair<double, double>> buf;
     const auto door = wall_with_door(1.3);
-    EXPECT_NEAR(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 5, door, buf), 1.3, 1e-12);
+    EXPECT_NEAR(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 5, door, buf).width, 1.3, 1e-12);
     // The wall is out of the window: nothing ahead.
-    EXPECT_TRUE(std::isinf(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 2.5, door, buf)));
+    EXPECT_TRUE(std::isinf(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 2.5, door, buf).width));
     // Off-centre but still in front of the door: the same gap.
-    EXPECT_NEAR(clearance_ahead(Vec2(0, 0.5), Vec2::UnitX(), -1, 5, door, buf), 1.3, 1e-12);
+    EXPECT_NEAR(clearance_ahead(Vec2(0, 0.5), Vec2::UnitX(), -1, 5, door, buf).width, 1.3, 1e-12);
     // Facing the wall beside the door: the nearest gap is the door.
-    EXPECT_NEAR(clearance_ahead(Vec2(0, 2), Vec2::UnitX(), -1, 5, door, buf), 1.3, 1e-12);
+    EXPECT_NEAR(clearance_ahead(Vec2(0, 2), Vec2::UnitX(), -1, 5, door, buf).width, 1.3, 1e-12);
     // A corridor 2 m wide with a disc of radius 0.3 against its left wall 2 m ahead.
     std::vector<FitPiece> hall{edge(Vec2(-20, 1), Vec2(20, 1)), edge(Vec2(-20, -1), Vec2(20, -1)),
-                               {{Vec2(2, 0.7), 0.3}, {Vec2(2, 0.7), 0.3}, Vec2(-1, 0)}};
-    EXPECT_NEAR(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 4, hall, buf), 1.4, 1e-12);
-    EXPECT_NEAR(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 1.5, hall, buf), 2.0, 1e-12);
+                               {{Vec2(2, 0.7), 0.3}, {Vec2(2, 0.7), 0.3}, Vec2(-1, 0), true}};
+    const Clearance beside = clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 4, hall, buf);
+    EXPECT_NEAR(beside.width, 1.4, 1e-12);
+    EXPECT_FALSE(beside.shared);
+    EXPECT_NEAR(clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 1.5, hall, buf).width, 2.0, 1e-12);
+    // An agent across the line: the two must share the corridor, half each.
+    hall[2] = {{Vec2(2, -0.5), 0.3}, {Vec2(2, 0.5), 0.3}, Vec2(-1, 0), true};
+    const Clearance shared = clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 4, hall, buf);
+    EXPECT_NEAR(shared.width, 1.0, 1e-12);
+    EXPECT_TRUE(shared.shared);
+    // The same piece as an obstacle: the nearest gap beside it.
+    hall[2].agent = false;
+    const Clearance fixed = clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 4, hall, buf);
+    EXPECT_NEAR(fixed.width, 0.2, 1e-12);
+    EXPECT_FALSE(fixed.shared);
 }
 
 TEST(HeadingFit, TurnsBroadsideAgentToFitADoor) {
@@ -118,6 +130,35 @@ TEST(HeadingFit, ReturnsToRestHeadingOnceItFits) {
     const auto r = heading_fit(a, std::vector<FitPiece>{}, 0.1, {}, s);
     EXPECT_EQ(r.target, M_PI / 2);
     EXPECT_NEAR(r.heading, 0.3, 1e-12);
+}
+
+// Two broadside agents meeting in a 5 m corridor (the hallway): the way is shared, so each
+// turns to (nearly) its slimmest, and the sweep keeps it clear of the walls and the other.
+TEST(HeadingFit, AgentsMeetingInACorridorTurnToTheirSlimmest) {
+    const Capsule cap;
+    std::vector<FitPiece> pieces{edge(Vec2(-30, 2.5), Vec2(30, 2.5)),
+                                 edge(Vec2(-30, -2.5), Vec2(30, -2.5)),
+                                 {{Vec2(3.8, -1.5), 0.4}, {Vec2(3.8, 1.5), 0.4}, Vec2(-1, 0), true}};
+    FitAgent a;
+    a.tuple_c0 = cap.c0;
+    a.tuple_c1 = cap.c1;
+    a.width = &cap.width;
+    a.heading = a.rest_heading = M_PI / 2;  // broadside: 3.8 m fits the empty corridor
+    a.velocity = Vec2::Zero();              // stopped by the other agent ...
+    a.travel = Vec2(1.2, 0);                // ... but it wants to go this way
+    HeadingFitScratch s;
+    HeadingFitResult r;
+    for (int step = 0; step < 40; ++step) {
+        r = heading_fit(a, pieces, 0.1, {}, s);
+        a.heading = r.heading;
+    }
+    EXPECT_TRUE(r.shared);
+    EXPECT_NEAR(r.clearance, 2.5, 1e-12);
+    EXPECT_LE(cap.width.width(0.0 - a.heading), cap.width.min_width() + 0.02 + 1e-9);
+    // Once the other has gone, the agent turns back to its rest heading.
+    pieces.pop_back();
+    for (int step = 0; step < 40; ++step) a.heading = heading_fit(a, pieces, 0.1, {}, s).heading;
+    EXPECT_NEAR(a.heading, M_PI / 2, 1e-12);
 }
 
 // Neighbours in all four diagonal quadrants: any turn of the broadside capsule hits one.
