@@ -1,0 +1,225 @@
+// sandbox bench [--agents N,...] [--methods orca,ervo,matrvo] [--tuples K] [--threads T,...]
+//               [--steps S] [--scenes ring,lattice] [--json]
+// Steering speed of every method on the same outlines: the antipodal circle and a dense lattice
+// crossing. Methods are measured interleaved, step by step in one run, so that machine noise
+// affects them alike; the first step (buffers growing) is not timed.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "geometry/input_error.hpp"
+#include "shape/shape_library.hpp"
+#include "steer/bench_scenes.hpp"
+#include "steer/simulation.hpp"
+
+namespace {
+
+using matrvo::InputError;
+
+struct BenchArgs {
+    std::string agents = "1000,10000";
+    std::string methods = "orca,ervo,matrvo";
+    std::string threads = "1";
+    std::string scenes = "ring,lattice";
+    std::string shapes_dir = std::string(MATRVO_ASSETS_DIR) + "/shapes";
+    int tuples = 0;
+    int steps = 50;
+    double dt = 0.1;
+    bool json = false;
+};
+
+// The shipped mixed outlines of the default bench (CTMAT capped at 3 tuples: 1-3 per agent).
+const char* const kMixedShapes[] = {"sedan",      "bicycle",   "pedestrian",
+                                    "wheelchair", "l_robot",   "motorcycle"};
+constexpr int kMixedMaxTuples = 3;
+// The elongated outline of --tuples K.
+const char* const kElongatedShape = "bus";
+
+std::vector<std::string> split(const std::string& list) {
+    std::vector<std::string> out;
+    std::stringstream ss(list);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::vector<int> parse_ints(const std::string& list, const std::string& field, int min) {
+    std::vector<int> out;
+    for (const std::string& s : split(list)) {
+        std::size_t used = 0;
+        int v = 0;
+        try {
+            v = std::stoi(s, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != s.size()) throw InputError("", field, "'" + s + "' is not an integer");
+        if (v < min) throw InputError("", field, s + " is below the minimum " + std::to_string(min));
+        out.push_back(v);
+    }
+    if (out.empty()) throw InputError("", field, "empty list");
+    return out;
+}
+
+std::vector<matrvo::Method> parse_methods(const std::string& list) {
+    std::vector<matrvo::Method> out;
+    for (const std::string& s : split(list)) {
+        const auto m = matrvo::parse_method(s);
+        if (!m)
+            throw InputError("", "--methods",
+                             "unknown method '" + s + "' (expected " + matrvo::method_names() + ")");
+        out.push_back(*m);
+    }
+    if (out.empty()) throw InputError("", "--methods", "empty list");
+    return out;
+}
+
+struct Row {
+    std::string scene;
+    matrvo::Method method;
+    int agents, threads, steps;
+    double ms_per_step, us_per_agent_step, neighbours, lines, infeasible;
+};
+
+using Generator = std::vector<matrvo::AgentDef> (*)(std::span<const matrvo::ShapePtr>, int);
+
+std::vector<matrvo::AgentDef> ring(std::span<const matrvo::ShapePtr> s, int n) {
+    return matrvo::antipodal_ring(s, n);
+}
+std::vector<matrvo::AgentDef> lattice(std::span<const matrvo::ShapePtr> s, int n) {
+    return matrvo::lattice_crossing(s, n);
+}
+
+// One scene at one size and thread count, every method interleaved step by step.
+std::vector<Row> run_scene(const std::string& scene, Generator gen,
+                           std::span<const matrvo::ShapePtr> shapes, int n, int threads,
+                           const std::vector<matrvo::Method>& methods, const BenchArgs& a) {
+    const std::vector<matrvo::AgentDef> defs = gen(shapes, n);
+    std::vector<std::unique_ptr<matrvo::Simulation>> sims;
+    for (matrvo::Method m : methods) {
+        matrvo::SimParams p;
+        p.method = m;
+        p.threads = threads;
+        auto sim = std::make_unique<matrvo::Simulation>(p);
+        for (const auto& d : defs) sim->add_agent(d);
+        sim->step(a.dt);  // warm-up: scratch buffers grow, tables are built
+        sims.push_back(std::move(sim));
+    }
+    std::vector<double> seconds(methods.size(), 0.0), neigh(methods.size(), 0.0),
+        lines(methods.size(), 0.0), infeasible(methods.size(), 0.0);
+    for (int s = 0; s < a.steps; ++s) {
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            sims[k]->step(a.dt);
+            const auto t1 = std::chrono::steady_clock::now();
+            seconds[k] += std::chrono::duration<double>(t1 - t0).count();
+            const auto& st = sims[k]->stats();
+            neigh[k] += static_cast<double>(st.neighbour_pairs);
+            lines[k] += static_cast<double>(st.half_planes);
+            infeasible[k] += static_cast<double>(st.infeasible);
+        }
+    }
+    std::vector<Row> rows;
+    const double agent_steps = static_cast<double>(n) * a.steps;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+        rows.push_back(Row{scene, methods[k], n, threads, a.steps, 1e3 * seconds[k] / a.steps,
+                           1e6 * seconds[k] / agent_steps, neigh[k] / agent_steps,
+                           lines[k] / agent_steps, infeasible[k] / agent_steps});
+    }
+    return rows;
+}
+
+int bench(const BenchArgs& a) {
+    const auto methods = parse_methods(a.methods);
+    const auto agents = parse_ints(a.agents, "--agents", 1);
+    const auto threads = parse_ints(a.threads, "--threads", 1);
+    if (a.steps < 1) throw InputError("", "--steps", "must be >= 1");
+    if (a.tuples < 0) throw InputError("", "--tuples", "must be >= 0");
+    if (!(a.dt > 0)) throw InputError("", "--dt", "must be > 0");
+    std::vector<std::pair<std::string, Generator>> scenes;
+    for (const std::string& s : split(a.scenes)) {
+        if (s == "ring") scenes.emplace_back(s, &ring);
+        else if (s == "lattice") scenes.emplace_back(s, &lattice);
+        else throw InputError("", "--scenes", "unknown scene '" + s + "' (expected ring, lattice)");
+    }
+    if (scenes.empty()) throw InputError("", "--scenes", "empty list");
+
+    matrvo::ShapeLibrary lib(a.shapes_dir);
+    std::vector<matrvo::ShapePtr> shapes;
+    matrvo::CtmatOptions opt;
+    if (a.tuples > 0) {
+        opt.max_tuples = a.tuples;
+        shapes.push_back(lib.get(kElongatedShape, opt));
+    } else {
+        opt.max_tuples = kMixedMaxTuples;
+        for (const char* name : kMixedShapes) shapes.push_back(lib.get(name, opt));
+    }
+
+    std::vector<Row> rows;
+    for (const auto& [scene, gen] : scenes)
+        for (int n : agents)
+            for (int t : threads) {
+                auto r = run_scene(scene, gen, shapes, n, t, methods, a);
+                rows.insert(rows.end(), r.begin(), r.end());
+                if (!a.json) {
+                    for (const Row& x : r)
+                        std::printf("%-8s %-7s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
+                                    "  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
+                                    x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
+                                    x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
+                                    x.neighbours, x.lines, x.infeasible);
+                    std::fflush(stdout);
+                }
+            }
+    if (a.json) {
+        nlohmann::json out;
+        out["rows"] = nlohmann::json::array();
+        for (const Row& x : rows)
+            out["rows"].push_back({{"scene", x.scene},
+                                   {"method", std::string(matrvo::method_name(x.method))},
+                                   {"agents", x.agents},
+                                   {"threads", x.threads},
+                                   {"steps", x.steps},
+                                   {"ms_per_step", x.ms_per_step},
+                                   {"us_per_agent_step", x.us_per_agent_step},
+                                   {"neighbours_per_agent", x.neighbours},
+                                   {"lines_per_agent", x.lines},
+                                   {"infeasible_ratio", x.infeasible}});
+        out["shapes"] = nlohmann::json::array();
+        for (const auto& s : shapes)
+            out["shapes"].push_back({{"name", s->name}, {"tuples", s->ctmat.tuples.size()}});
+        std::cout << out.dump(2) << "\n";
+    } else {
+        std::printf("shapes:");
+        for (const auto& s : shapes) std::printf(" %s(%zu tuples)", s->name.c_str(), s->ctmat.tuples.size());
+        std::printf("\n");
+    }
+    return 0;
+}
+
+matrvo::cli::Register reg([](CLI::App& app) {
+    auto* sub = app.add_subcommand("bench", "Steering speed per method: antipodal circle and lattice crossing");
+    auto args = std::make_shared<BenchArgs>();
+    sub->add_option("--agents", args->agents, "Comma-separated agent counts")->capture_default_str();
+    sub->add_option("--methods", args->methods, "Comma-separated methods")->capture_default_str();
+    sub->add_option("--tuples", args->tuples,
+                    "Use one elongated outline (bus) with CTMAT capped at K tuples (0: mixed shapes)")
+        ->capture_default_str();
+    sub->add_option("--threads", args->threads, "Comma-separated thread counts")->capture_default_str();
+    sub->add_option("--steps", args->steps, "Timed steps per run")->capture_default_str();
+    sub->add_option("--scenes", args->scenes, "ring, lattice")->capture_default_str();
+    sub->add_option("--dt", args->dt, "Time step (s)")->capture_default_str();
+    sub->add_option("--shapes", args->shapes_dir, "Shape library directory")->capture_default_str();
+    sub->add_flag("--json", args->json, "Print one JSON document");
+    sub->callback([args] { matrvo::cli::exit_code() = bench(*args); });
+});
+
+}  // namespace
