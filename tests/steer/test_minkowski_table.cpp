@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/swept_tuple.hpp"
+#include "shape/shape_file.hpp"
 
 namespace matrvo {
 namespace {
@@ -156,6 +157,38 @@ TEST(MinkowskiTable, BinsSharingAndMemory) {
     EXPECT_GT(table.memory_bytes(), table.entry_count() * sizeof(Circle));
     EXPECT_THROW(MinkowskiTable(MinkowskiTableOptions{0.0, 1}), std::invalid_argument);
     EXPECT_THROW(table.add_shape(Ctmat{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// The same containment on the shipped outlines' CTMATs (whatever their tuple count).
+TEST(MinkowskiTable, ShippedShapesContainExactSums) {
+    std::vector<Ctmat> shapes;
+    for (const char* name : {"sedan", "bus", "pedestrian", "l_robot"})
+        shapes.push_back(make_shape_model(load_shape_file(std::string(MATRVO_ASSETS_DIR) +
+                                                          "/shapes/" + name + ".json"))
+                             .ctmat);
+    MinkowskiTable table;
+    for (const Ctmat& s : shapes) table.add_shape(s);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> uh(-M_PI, M_PI), up(-15, 15);
+    for (int trial = 0; trial < 4000; ++trial) {
+        const int sa = trial % 4, sb = (trial / 4) % 4;
+        const int ta = static_cast<int>(rng() % shapes[sa].tuples.size());
+        const int tb = static_cast<int>(rng() % shapes[sb].tuples.size());
+        const double ha = uh(rng), hb = uh(rng);
+        const Vec2 pos(up(rng), up(rng));
+        TableHull h;
+        table.lookup(table.kind(sa, ta), ha, table.kind(sb, tb), hb, pos, h);
+        const auto hull = as_vector(h);
+        for (const Circle& c : exact_sum(shapes[sa], shapes[sa].tuples[ta], ha, shapes[sb],
+                                         shapes[sb].tuples[tb], hb, pos))
+            ASSERT_TRUE(hull_contains_circle(hull, c, 1e-10)) << "trial " << trial;
+    }
 }
 
 }  // namespace
