@@ -50,7 +50,7 @@ int merge(const CircleHullView& b, const CircleHullView& a, Circle* oc, Vec2* on
         if (ccw_pseudo_angle(ref, -a.normal[i0]) < kTie) i0 = (i0 + 1) % na;
     }
     constexpr int kMax = 2 * kCircleHullCapacity;
-    std::array<double, kMax> ab{}, aa{};
+    std::array<double, kMax> ab, aa;  // uninitialised: only [0, nb) and [0, na) are used
     if (nb > kMax || na > kMax) return -1;
     edge_angles(ref, nb, [&](int t) { return b.normal[t]; }, ab.data());
     ab[nb - 1] = 4.0;
