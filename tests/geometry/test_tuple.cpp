@@ -44,8 +44,11 @@ TEST(Tuple, SignedDistanceOutsideMatchesDefinition) {
         const Vec2 p(8 * u01(rng) - 4, 8 * u01(rng) - 4);
         const double sd = tuple_signed_distance(t, p);
         const double bf = brute_outside_distance(t, p);
-        if (bf > 1e-6) EXPECT_NEAR(sd, bf, 1e-6) << n;
-        else EXPECT_LE(sd, 1e-6) << n;
+        if (bf > 1e-6) {
+            EXPECT_NEAR(sd, bf, 1e-6) << n;
+        } else {
+            EXPECT_LE(sd, 1e-6) << n;
+        }
     }
 }
 

@@ -137,7 +137,9 @@ TEST(Ctmat, MaxTuplesReducesCountAndKeepsContainment) {
             o.max_tuples = cap;
             const Ctmat ct = build_ctmat(poly, o);
             EXPECT_LE(ct.tuples.size(), static_cast<std::size_t>(cap)) << name;
-            if (full > static_cast<std::size_t>(cap)) EXPECT_LT(ct.tuples.size(), full) << name;
+            if (full > static_cast<std::size_t>(cap)) {
+                EXPECT_LT(ct.tuples.size(), full) << name;
+            }
             EXPECT_TRUE(contains_polygon(ct, poly, kRelTol * shape_size(poly))) << name << " cap " << cap;
         }
     }
@@ -158,7 +160,9 @@ TEST(Ctmat, ShippedShapesContainedAndTighterThanProxies) {
         const double rc = ratio(ct, p), rd = kPi * d.r * d.r / a, re = kPi * e.a * e.b / a;
         EXPECT_LT(rc, re) << def.name;
         EXPECT_LT(rc, rd) << def.name;
-        if (rd > 1.6) EXPECT_LT(rc, 0.8 * rd) << def.name;  // elongated: far below the disc
+        if (rd > 1.6) {  // elongated shapes: far below the disc
+            EXPECT_LT(rc, 0.8 * rd) << def.name;
+        }
         std::printf("%-16s tuples %2zu  ctmat %.3f  ellipse %.3f  disc %.3f\n", def.name.c_str(), ct.tuples.size(), rc, re, rd);
         ++count;
     }

@@ -35,8 +35,12 @@ TEST(CtmatTriangulation, InsideTrianglesTilePolygon) {
             EXPECT_TRUE(contains_point(poly, (tri[0] + tri[1] + tri[2]) / 3.0)) << name;
             for (int k = 0; k < 3; ++k) {
                 const int n = mesh.nbr[t][k];
-                if (n < 0) ++boundary_edges;
-                else EXPECT_NE(std::find(mesh.nbr[n].begin(), mesh.nbr[n].end(), static_cast<int>(t)), mesh.nbr[n].end());
+                if (n < 0) {
+                    ++boundary_edges;
+                } else {
+                    EXPECT_NE(std::find(mesh.nbr[n].begin(), mesh.nbr[n].end(), static_cast<int>(t)),
+                              mesh.nbr[n].end());
+                }
             }
         }
         EXPECT_NEAR(sum, area(poly), 1e-9 * area(poly)) << name;
