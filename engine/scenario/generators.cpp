@@ -59,10 +59,10 @@ void two_streams(const Generator& g, const AgentParams& d, std::vector<ScenarioA
             const int row = i % rows, col = i / rows;
             const Vec2 p = g.center - g.offset * dir - col * g.spacing * dir +
                            (row - 0.5 * (rows - 1)) * g.spacing * side;
-            out.push_back(make_agent(g, d, k++, p, p + 2.0 * g.offset * dir));
+            // The whole block travels past the crossing: its last column ends `offset` beyond it.
+            out.push_back(make_agent(g, d, k++, p, p + (2.0 * g.offset + (cols - 1) * g.spacing) * dir));
         }
     }
-    (void)cols;
 }
 
 void lattice(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent>& out) {

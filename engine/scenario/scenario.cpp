@@ -299,8 +299,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e999)
+        throw InputError(file, "/", std::string("invalid JSON: ") + e.what());
     }
     r.expect_object(j, "", {"name", "description", "shapes_dir", "method", "params", "seed",
                             "duration", "max_steps", "agent_defaults", "agents", "generators",

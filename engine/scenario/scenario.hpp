@@ -47,7 +47,8 @@ enum class GeneratorKind { ring, two_streams, lattice, box };
 //   ring:        `count` agents evenly on a circle (center, radius), goal = antipodal point.
 //   two_streams: `count` agents in two perpendicular blocks of rows x columns `spacing` apart;
 //                block 1 starts `offset` left of `center` moving +x, block 2 `offset` below
-//                moving +y; each goal is 2*offset further along its direction.
+//                moving +y; each goal is 2*offset + (cols-1)*spacing further along its direction, so
+//                each block ends up past the crossing.
 //   lattice:     rows x cols grid at `origin`, `spacing` apart; goal = position + goal_offset.
 //   box:         `count` agents at seeded random, non-overlapping positions in [min, max];
 //                goal = position translated by (goal_min - min). Several boxes = groups.

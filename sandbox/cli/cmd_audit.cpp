@@ -1,0 +1,132 @@
+// sandbox audit SCENARIO.json [--methods orca,ervo,matrvo] [--steps N] [--threads T] [--json]
+// The physics-validated false-positive audit (docs/audit.md).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/progress.hpp"
+#include "command.hpp"
+#include "geometry/input_error.hpp"
+#include "scenario/scenario.hpp"
+#include "world/audit.hpp"
+
+namespace {
+
+struct AuditArgs {
+    std::string scenario;
+    std::string methods = "orca,ervo,matrvo";
+    int steps = 0;
+    int threads = 1;
+    bool json = false;
+};
+
+std::vector<matrvo::Method> parse_methods(const std::string& list) {
+    std::vector<matrvo::Method> out;
+    std::stringstream ss(list);
+    std::string name;
+    while (std::getline(ss, name, ',')) {
+        const auto m = matrvo::parse_method(name);
+        if (!m)
+            throw matrvo::InputError("", "--methods", "unknown method '" + name + "' (expected " +
+                                                          matrvo::method_names() + ")");
+        out.push_back(*m);
+    }
+    if (out.empty()) throw matrvo::InputError("", "--methods", "empty list");
+    return out;
+}
+
+// The representation each method steers with (the paper's Table 1 pairs them this way).
+matrvo::Representation own_representation(matrvo::Method m) {
+    switch (m) {
+        case matrvo::Method::orca: return matrvo::Representation::disc;
+        case matrvo::Method::ervo: return matrvo::Representation::ellipse;
+        default: return matrvo::Representation::ctmat;
+    }
+}
+
+int audit(const AuditArgs& a) {
+    const auto methods = parse_methods(a.methods);
+    if (a.threads < 1) throw matrvo::InputError("", "--threads", "must be >= 1");
+    const matrvo::LoadedScenario sc =
+        matrvo::load_scenario(a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
+    const int steps = a.steps > 0 ? a.steps : sc.scenario.steps();
+    std::vector<matrvo::AuditResult> results;
+    for (matrvo::Method m : methods) {
+        matrvo::cli::Progress bar("audit " + std::string(matrvo::method_name(m)));
+        results.push_back(matrvo::run_audit(sc, m, steps, a.threads,
+                                            [&](int d, int t) { bar.update(d, t); }));
+    }
+    if (a.json) {
+        nlohmann::json rows = nlohmann::json::array(), exact = nlohmann::json::object();
+        for (const auto& r : results) {
+            const std::string mname(matrvo::method_name(r.method));
+            for (matrvo::Representation rep : matrvo::kRepresentations) {
+                const auto& c = r.counts[static_cast<int>(rep)];
+                rows.push_back({{"method", mname},
+                                {"representation", std::string(matrvo::representation_name(rep))},
+                                {"own", rep == own_representation(r.method)},
+                                {"checked", c.checked},
+                                {"predicted", c.predicted},
+                                {"false_positives", c.false_positives},
+                                {"false_negatives", c.false_negatives},
+                                {"fp_ratio", c.fp_ratio()},
+                                {"overlaps", c.overlaps},
+                                {"overlap_false_positives", c.overlap_false_positives}});
+            }
+            exact[mname] = r.exact_collision_ticks;
+        }
+        nlohmann::json runs = nlohmann::json::array();
+        for (const auto& r : results)
+            runs.push_back({{"method", std::string(matrvo::method_name(r.method))},
+                            {"agents", r.agents},
+                            {"steps", r.steps},
+                            {"reached_goal", r.reached_goal},
+                            {"exact_collision_pairs", r.exact_collision_pairs},
+                            {"exact_collision_ticks", r.exact_collision_ticks},
+                            {"obstacle_collision_ticks", r.obstacle_collision_ticks}});
+        std::cout << nlohmann::json{{"scenario", sc.scenario.name},
+                                    {"rows", rows},
+                                    {"exact_collisions", exact},
+                                    {"runs", runs}}
+                         .dump(2)
+                  << "\n";
+        return 0;
+    }
+    std::printf("audit of %s (%zu agents, %d steps, tau %.3g s)\n", sc.scenario.name.c_str(),
+                sc.agents.size(), steps, sc.scenario.tau);
+    std::printf("%-7s %-8s %10s %10s %10s %8s %9s %9s\n", "method", "repr", "checked", "predicted",
+                "false_pos", "fp_ratio", "overlaps", "false_neg");
+    for (const auto& r : results) {
+        for (matrvo::Representation rep : matrvo::kRepresentations) {
+            const auto& c = r.counts[static_cast<int>(rep)];
+            std::printf("%-7s %-8s %10zu %10zu %10zu %7.1f%% %9zu %9zu%s\n",
+                        std::string(matrvo::method_name(r.method)).c_str(),
+                        std::string(matrvo::representation_name(rep)).c_str(), c.checked,
+                        c.predicted, c.false_positives, 100.0 * c.fp_ratio(), c.overlaps,
+                        c.false_negatives, rep == own_representation(r.method) ? "  <- steers" : "");
+        }
+    }
+    std::printf("\n%-7s %10s %12s %12s %14s\n", "method", "at goal", "exact pairs", "pair-ticks",
+                "obstacle ticks");
+    for (const auto& r : results)
+        std::printf("%-7s %6zu/%-3zu %12zu %12zu %14zu\n",
+                    std::string(matrvo::method_name(r.method)).c_str(), r.reached_goal, r.agents,
+                    r.exact_collision_pairs, r.exact_collision_ticks, r.obstacle_collision_ticks);
+    return 0;
+}
+
+matrvo::cli::Register reg([](CLI::App& app) {
+    auto* sub = app.add_subcommand("audit", "False-positive audit of disc, ellipse and CTMAT "
+                                            "against the exact outlines");
+    auto args = std::make_shared<AuditArgs>();
+    sub->add_option("scenario", args->scenario, "Scenario JSON file")->required();
+    sub->add_option("--methods", args->methods, "Comma-separated methods to simulate");
+    sub->add_option("--steps", args->steps, "Ticks per method (default: the scenario's duration)");
+    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_flag("--json", args->json, "Print one JSON document");
+    sub->callback([args] { matrvo::cli::exit_code() = audit(*args); });
+});
+
+}  // namespace

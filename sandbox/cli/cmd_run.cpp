@@ -1,0 +1,126 @@
+// sandbox run SCENARIO.json [--method M] [--steps N] [--threads T] [--seed S] [--record CSV] [--json]
+// Runs the Box2D world headless and prints a summary (or one JSON document with --json).
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "cli/progress.hpp"
+#include "command.hpp"
+#include "geometry/input_error.hpp"
+#include "scenario/scenario.hpp"
+#include "world/trajectory_recorder.hpp"
+#include "world/world.hpp"
+
+namespace {
+
+struct RunArgs {
+    std::string scenario;
+    std::string method;
+    int steps = 0;
+    int threads = 1;
+    std::optional<std::uint64_t> seed;
+    std::string record;
+    bool json = false;
+};
+
+matrvo::LoadedScenario load(const RunArgs& a) {
+    std::ifstream in(a.scenario, std::ios::binary);
+    if (!in) throw matrvo::InputError(a.scenario, "", "cannot open file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    matrvo::Scenario s = matrvo::parse_scenario(ss.str(), a.scenario);
+    if (a.seed) s.seed = *a.seed;
+    return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
+}
+
+int run(const RunArgs& a) {
+    const matrvo::LoadedScenario sc = load(a);
+    matrvo::Method method = sc.scenario.method;
+    if (!a.method.empty()) {
+        const auto m = matrvo::parse_method(a.method);
+        if (!m)
+            throw matrvo::InputError("", "--method", "unknown method '" + a.method +
+                                                         "' (expected " + matrvo::method_names() + ")");
+        method = *m;
+    }
+    if (a.threads < 1) throw matrvo::InputError("", "--threads", "must be >= 1");
+    const int steps = a.steps > 0 ? a.steps : sc.scenario.steps();
+    std::optional<matrvo::TrajectoryRecorder> rec;
+    if (!a.record.empty()) rec.emplace(a.record, a.scenario);
+
+    matrvo::World world(sc, matrvo::WorldOptions{method, a.threads});
+    if (rec) rec->record(world);
+    {
+        matrvo::cli::Progress bar(std::string(matrvo::method_name(method)));
+        for (int t = 0; t < steps; ++t) {
+            world.step();
+            if (rec) rec->record(world);
+            bar.update(t + 1, steps);
+            if (world.agents_at_goal() == world.agent_count()) break;  // everyone has arrived
+        }
+    }
+    if (rec) rec->finish();
+
+    const matrvo::RunStats& st = world.stats();
+    const double mean_ms = st.ticks ? st.total_step_ms / st.ticks : 0.0;
+    if (a.json) {
+        nlohmann::json j{{"scenario", sc.scenario.name},
+                         {"method", std::string(matrvo::method_name(method))},
+                         {"agents", world.agent_count()},
+                         {"steps", st.ticks},
+                         {"time", world.time()},
+                         {"threads", a.threads},
+                         {"reached_goal", world.agents_at_goal()},
+                         {"completion_time", st.completion_time >= 0.0
+                                                 ? nlohmann::json(st.completion_time)
+                                                 : nlohmann::json(nullptr)},
+                         {"exact_collision_pairs", st.exact_collision_pairs.size()},
+                         {"exact_collision_ticks", st.exact_collision_ticks},
+                         {"obstacle_collision_ticks", st.obstacle_collision_ticks},
+                         {"skin_contact_ticks", st.skin_contact_ticks},
+                         {"mean_step_ms", mean_ms},
+                         {"max_step_ms", st.max_step_ms},
+                         {"trajectory_hash", world.trajectory_hash()}};
+        std::cout << j.dump(2) << "\n";
+    } else {
+        std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"
+                  << "method:            " << matrvo::method_name(method) << ", " << a.threads
+                  << " thread(s)\n"
+                  << "agents:            " << world.agent_count() << "\n"
+                  << "steps:             " << st.ticks << " (" << world.time() << " s simulated, dt "
+                  << sc.scenario.time_step << " s)\n"
+                  << "agents at goal:    " << world.agents_at_goal() << "/" << world.agent_count()
+                  << "\n"
+                  << "completion time:   "
+                  << (st.completion_time >= 0.0 ? std::to_string(st.completion_time) + " s"
+                                                : std::string("not completed"))
+                  << "\n"
+                  << "exact collisions:  " << st.exact_collision_pairs.size() << " pairs, "
+                  << st.exact_collision_ticks << " pair-ticks (agent-obstacle pair-ticks: "
+                  << st.obstacle_collision_ticks << ")\n"
+                  << "box2d skin contacts: " << st.skin_contact_ticks
+                  << " fixture-pair-ticks (gap < 2 cm; not collisions)\n"
+                  << "step time:         mean " << mean_ms << " ms, max " << st.max_step_ms
+                  << " ms\n";
+        if (!a.record.empty()) std::cout << "trajectory:        " << a.record << "\n";
+    }
+    return 0;
+}
+
+matrvo::cli::Register reg([](CLI::App& app) {
+    auto* sub = app.add_subcommand("run", "Run a scenario headless in the Box2D world");
+    auto args = std::make_shared<RunArgs>();
+    sub->add_option("scenario", args->scenario, "Scenario JSON file")->required();
+    sub->add_option("--method", args->method, "orca | ervo | matrvo (default: the scenario's)");
+    sub->add_option("--steps", args->steps, "Ticks to run (default: the scenario's duration)");
+    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_option("--seed", args->seed, "Override the scenario's seed (generators)");
+    sub->add_option("--record", args->record, "Write every agent's pose per tick (CSV)");
+    sub->add_flag("--json", args->json, "Print one JSON document");
+    sub->callback([args] { matrvo::cli::exit_code() = run(*args); });
+});
+
+}  // namespace
