@@ -122,11 +122,18 @@ std::size_t NeighbourGrid::query(std::uint32_t self, double range,
             for (int x = cx - d; x <= cx + d; x += (step > 0 ? step : 1)) {
                 if (x < 0 || x >= nx_) continue;
                 const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
+                // Candidates farther than the current limit are rejected on the squared centre
+                // distance, without a square root: gap <= limit <=> d <= limit + qr + r. The slack
+                // keeps rounding from rejecting an exact tie, which insert() decides exactly.
+                const double limit = count == out.size() ? std::min(range, out[count - 1].gap) : range;
                 for (std::uint32_t s = cell_start_[c], e = cell_start_[c + 1]; s < e; ++s) {
+                    const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
+                    const double d2 = dx * dx + dy * dy;
+                    const double reach = (limit + qr + sorted_r_[s]) * (1.0 + 1e-12) + 1e-12;
+                    if (reach < 0 || d2 > reach * reach) continue;
                     const std::uint32_t id = sorted_id_[s];
                     if (id == self) continue;
-                    const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
-                    const double gap = std::sqrt(dx * dx + dy * dy) - qr - sorted_r_[s];
+                    const double gap = std::sqrt(d2) - qr - sorted_r_[s];
                     if (gap >= range) continue;
                     insert(out, count, Neighbour{gap, id});
                 }
