@@ -36,6 +36,14 @@ void clip_below(double a, double b, double c, double& t0, double& t1) {
         t1 = std::min(t1, t);
 }
 
+// A disc containing a piece turned about its pivot by up to pi/2 either way, with the swept
+// circles' growth (at most 0.3 of the pivot distance for pieces of pi/2).
+Circle turning_bound(const FitPiece& p) {
+    const double r0 = 1.3 * (p.c0.c - p.pivot).norm() + p.c0.r;
+    const double r1 = 1.3 * (p.c1.c - p.pivot).norm() + p.c1.r;
+    return {p.pivot, std::max(r0, r1)};
+}
+
 // Extent of the agent's tuples (heading h) along unit d, from its position.
 double reach(std::span<const Circle> c0, std::span<const Circle> c1, double h, const Vec2& d) {
     const Vec2 local = rotate(d, std::cos(h), -std::sin(h));  // d in the body frame
@@ -118,7 +126,7 @@ bool turn_is_clear(std::span<const Circle> tuple_c0, std::span<const Circle> tup
     const double lo = std::min(h0, h1), hi = std::max(h0, h1);
     std::array<Circle, 2 * 4> swept;
     std::array<SupportArc, 2 * kMaxEnvelopeCircles> env_s, env_p;
-    std::array<Circle, 4> moved;
+    std::array<Circle, 12> moved;
     for (std::size_t k = 0; k < tuple_c0.size(); ++k) {
         // Local circles placed at the position and turned about it over [lo, hi].
         const Circle a{position + tuple_c0[k].c, tuple_c0[k].r};
@@ -132,13 +140,23 @@ bool turn_is_clear(std::span<const Circle> tuple_c0, std::span<const Circle> tup
         for (const FitPiece& p : pieces) {
             // In coordinates moving with the agent's position the piece drifts by -rel.
             const Vec2 rel = (velocity - p.velocity) * dt;
-            const Vec2 mid = 0.5 * (p.c0.c + p.c1.c);
-            const double pr = 0.5 * (p.c0.c - p.c1.c).norm() + std::max(p.c0.r, p.c1.r);
-            if ((mid - position).norm() - bound - pr - rel.norm() > clearance) continue;
-            // h_{S (+) -P}(n) = h_S(n) + h_P(-n): envelope of the reflected moved piece.
-            moved = {Circle{-p.c0.c, p.c0.r}, Circle{-p.c1.c, p.c1.r},
-                     Circle{rel - p.c0.c, p.c0.r}, Circle{rel - p.c1.c, p.c1.r}};
-            const int np = support_envelope(moved, env_p);
+            // Quick rejection with a disc around the piece (around its pivot if it may turn).
+            Circle pb{0.5 * (p.c0.c + p.c1.c),
+                      0.5 * (p.c0.c - p.c1.c).norm() + std::max(p.c0.r, p.c1.r)};
+            if (p.turn > 0.0) pb = turning_bound(p);
+            if ((pb.c - position).norm() - bound - pb.r - rel.norm() > clearance) continue;
+            // The piece's own possible turn, then its drift; h_{S (+) -P}(n) = h_S(n) + h_P(-n):
+            // the envelope of the reflected piece.
+            int nm = p.turn > 0.0 ? swept_tuple(p.c0, p.c1, p.pivot, -p.turn, p.turn, 1, moved)
+                                  : (moved[0] = p.c0, moved[1] = p.c1, 2);
+            for (int i = 0; i < nm; ++i) {
+                const Circle c = moved[static_cast<std::size_t>(i)];
+                moved[static_cast<std::size_t>(i)] = {-c.c, c.r};
+                moved[static_cast<std::size_t>(nm + i)] = {rel - c.c, c.r};
+            }
+            nm *= 2;
+            const int np = support_envelope(
+                std::span<const Circle>(moved.data(), static_cast<std::size_t>(nm)), env_p);
             const double sep = -min_support_sum(
                 es, std::span<const SupportArc>(env_p.data(), static_cast<std::size_t>(np)));
             if (sep <= clearance) return false;
@@ -152,8 +170,12 @@ HeadingFitResult heading_fit(const FitAgent& agent, std::span<const FitPiece> pi
     HeadingFitResult res;
     res.heading = res.target = agent.heading;
     res.clearance = kInf;
+    // The clearance is measured along where the agent wants to go: the new velocity's sidesteps
+    // would tilt the window, and a corridor seen 17 degrees off its axis over 8 m looks 2.5 m
+    // narrower than it is. Without a preferred velocity, along the new velocity.
+    const double vn = agent.velocity.norm();
     const Vec2 travel_v = agent.travel.norm() >= params.min_speed ? agent.travel : agent.velocity;
-    const double speed = std::max(travel_v.norm(), agent.velocity.norm());
+    const double speed = std::max(agent.travel.norm(), vn);
     if (travel_v.norm() < params.min_speed || agent.width == nullptr || agent.width->empty() ||
         agent.tuple_c0.empty())
         return res;

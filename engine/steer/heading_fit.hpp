@@ -22,10 +22,14 @@ struct FitPiece {
     Circle c0, c1;                  // hull(c0, c1), world frame
     Vec2 velocity = Vec2::Zero();   // zero for obstacles
     bool agent = false;             // a neighbour's tuple (it can make room), not an obstacle
+    // The piece may itself turn about `pivot` by up to `turn` (rad) either way during the step
+    // (a neighbour with a turning heading policy); the sweep check covers every such turn.
+    Vec2 pivot = Vec2::Zero();
+    double turn = 0.0;
 };
 
 struct HeadingFitParams {
-    double lookahead_time = 3.0;   // s: the clearance is measured over |v| * this ahead of the body
+    double lookahead_time = 6.0;   // s: the clearance is measured over |v| * this ahead of the body
     double min_lookahead = 1.0;    // m: ... and at least this far
     double margin = 0.05;          // m: the width must fit the clearance with this to spare
     double max_turn_rate = 1.0;    // rad/s
@@ -41,8 +45,9 @@ struct FitAgent {
     Vec2 position = Vec2::Zero();
     double heading = 0.0;
     Vec2 velocity = Vec2::Zero();  // the new velocity chosen by the steering method
-    // Direction of travel for the clearance (e.g. the preferred velocity when the new velocity
-    // is nearly zero because the way is blocked); zero: the velocity's.
+    // Where the agent wants to go (its preferred velocity). The clearance is measured along it
+    // (along the new velocity when it is zero), as far ahead as the faster of the two covers in
+    // lookahead_time.
     Vec2 travel = Vec2::Zero();
     // The heading the agent settles back to when it fits (its current heading for "keep
     // heading"; its initial heading to turn back after a gap).
@@ -81,8 +86,9 @@ Clearance clearance_ahead(const Vec2& position, const Vec2& dir, double s_min, d
                           std::vector<std::pair<double, double>>& blocked);
 
 // True if the agent's tuples, turned about `position` from heading h0 to h1 while moving at
-// `velocity` for dt, keep a separation > clearance from every piece moving at its own velocity.
-// Conservative: a true answer is a guarantee for the exact tuples; |h1 - h0| <= pi.
+// `velocity` for dt, keep a separation > clearance from every piece moving at its own velocity
+// (and turning by up to its `turn`). Conservative: a true answer is a guarantee for the exact
+// tuples; |h1 - h0| <= pi, turn <= pi/2.
 bool turn_is_clear(std::span<const Circle> tuple_c0, std::span<const Circle> tuple_c1,
                    const Vec2& position, double h0, double h1, const Vec2& velocity, double dt,
                    std::span<const FitPiece> pieces, double clearance);

@@ -6,7 +6,8 @@
 namespace matrvo {
 
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
-                   std::span<const std::uint32_t> neighbours, const WidthTable& width,
+                   std::span<const std::uint32_t> neighbours,
+                   std::span<const double> neighbour_turn_rate, const WidthTable& width,
                    double rest_heading, const Vec2& v, const Vec2& preferred,
                    double max_turn_rate, FrameFitScratch& scratch) {
     HeadingFitParams params;
@@ -17,9 +18,14 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     // look-ahead of the agent's bounding disc.
     std::vector<FitPiece>& pieces = scratch.pieces;
     pieces.clear();
-    for (std::uint32_t b : neighbours)
+    for (std::size_t n = 0; n < neighbours.size(); ++n) {
+        const std::uint32_t b = neighbours[n];
+        const double turn = n < neighbour_turn_rate.size()
+                                ? std::min(neighbour_turn_rate[n] * f.dt, 0.5 * M_PI)
+                                : 0.0;
         for (std::uint32_t t = f.tuple_begin[b]; t < f.tuple_begin[b + 1]; ++t)
-            pieces.push_back({f.t0[t], f.t1[t], f.vel[b], true});
+            pieces.push_back({f.t0[t], f.t1[t], f.vel[b], true, f.pos[b], turn});
+    }
     const double speed = std::max(v.norm(), preferred.norm());
     const double reach =
         f.bound[a].r + params.margin + std::max(params.min_lookahead, speed * params.lookahead_time);
@@ -34,8 +40,7 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     agent.position = f.pos[a];
     agent.heading = f.heading[a];
     agent.velocity = v;
-    // Moving with purpose: the velocity's direction; nearly stopped: where it wants to go.
-    if (v.norm() < 0.05 * f.max_speed[a]) agent.travel = preferred;
+    agent.travel = preferred;
     // The rest heading as the equivalent angle nearest to the current heading.
     agent.rest_heading = f.heading[a] + std::remainder(rest_heading - f.heading[a], 2 * M_PI);
     const HeadingFitResult r = heading_fit(agent, pieces, f.dt, params, scratch.fit);

@@ -19,10 +19,12 @@ struct FrameFitScratch {
 };
 
 // New heading of agent a for new velocity v (paper Sec. 6); `rest_heading` is the heading it
-// returns to when that fits; `preferred` (the preferred velocity) gives the direction of travel
-// when v is nearly zero because the way is blocked.
+// returns to when that fits; `preferred` (the preferred velocity) is the direction of travel
+// the clearance is measured along. `neighbour_turn_rate[k]` (rad/s, 0 for a fixed heading) is
+// how fast neighbour k may turn during the step; the sweep check allows for it.
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
-                   std::span<const std::uint32_t> neighbours, const WidthTable& width,
+                   std::span<const std::uint32_t> neighbours,
+                   std::span<const double> neighbour_turn_rate, const WidthTable& width,
                    double rest_heading, const Vec2& v, const Vec2& preferred,
                    double max_turn_rate, FrameFitScratch& scratch);
 

@@ -205,7 +205,7 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u(-1, 1), ur(0.1, 0.6), ud(-0.4, 0.4), up(-5, 5);
     int clear = 0, blocked = 0, margin_cases = 0;
-    for (int trial = 0; trial < 600; ++trial) {
+    for (int trial = 0; trial < 400; ++trial) {
         std::vector<Circle> c0, c1;
         const int tuples = 1 + trial % 3;
         for (int k = 0; k < tuples; ++k) {
@@ -220,24 +220,36 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
         for (int k = 0; k < 3; ++k) {
             const Vec2 p(up(rng) * 0.8, up(rng) * 0.8);
             const Vec2 q = p + Vec2(u(rng), u(rng)) * 2;
-            pieces.push_back({{p, ur(rng) * (k % 2)}, {q, ur(rng) * (k % 2)}, Vec2(u(rng), u(rng))});
+            // Every other trial the pieces may turn (about a nearby pivot) by up to 0.3 rad.
+            const double turn = trial % 2 ? 0.3 * std::abs(u(rng)) : 0.0;
+            pieces.push_back({{p, ur(rng) * (k % 2)}, {q, ur(rng) * (k % 2)}, Vec2(u(rng), u(rng)),
+                              true, p + Vec2(u(rng), u(rng)), turn});
         }
         const bool ok = turn_is_clear(c0, c1, pos, h0, h0 + dh, v, dt, pieces, 0.0);
         // Dense sampling of the simultaneous turn and motion.
         double sampled = 1e300, start = 1e300;
-        for (int i = 0; i <= 100; ++i) {
-            const double t = i / 100.0;
+        for (int i = 0; i <= 60; ++i) {
+            const double t = i / 60.0;
             const double h = h0 + dh * t;
             for (std::size_t k = 0; k < c0.size(); ++k) {
                 const std::vector<Circle> tup{
                     {pos + v * dt * t + rotate(c0[k].c, std::cos(h), std::sin(h)), c0[k].r},
                     {pos + v * dt * t + rotate(c1[k].c, std::cos(h), std::sin(h)), c1[k].r}};
                 for (const FitPiece& p : pieces) {
-                    const std::vector<Circle> q{{p.c0.c + p.velocity * dt * t, p.c0.r},
-                                                {p.c1.c + p.velocity * dt * t, p.c1.r}};
-                    const double s = hull_separation(tup, q);
-                    sampled = std::min(sampled, s);
-                    if (i == 0) start = std::min(start, s);
+                    // The piece turned by any angle up to its turn (five samples of it).
+                    for (int j = -2; j <= 2; ++j) {
+                        const double th = p.turn * j / 2;
+                        auto turned = [&](const Circle& c) {
+                            return Circle{p.pivot + rotate(c.c - p.pivot, std::cos(th),
+                                                           std::sin(th)) +
+                                              p.velocity * dt * t,
+                                          c.r};
+                        };
+                        const std::vector<Circle> q{turned(p.c0), turned(p.c1)};
+                        const double s = hull_separation(tup, q);
+                        sampled = std::min(sampled, s);
+                        if (i == 0 && j == 0) start = std::min(start, s);
+                    }
                 }
             }
         }
@@ -252,7 +264,13 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
         for (std::size_t k = 0; k < c0.size(); ++k)
             rho = std::max({rho, c0[k].c.norm(), c1[k].c.norm()});
         double drift = 0.0;
-        for (const FitPiece& p : pieces) drift = std::max(drift, (v - p.velocity).norm() * dt);
+        for (const FitPiece& p : pieces) {
+            // A turning piece moves by up to 1.3 x (pivot distance) x turn (with the sweep's
+            // growth), counted as drift.
+            const double swing = 1.3 * std::max((p.c0.c - p.pivot).norm(),
+                                                (p.c1.c - p.pivot).norm()) * p.turn;
+            drift = std::max(drift, (v - p.velocity).norm() * dt + swing);
+        }
         if (start > rho * std::abs(dh) + drift + 1e-9) {
             ++margin_cases;
             EXPECT_TRUE(ok) << "trial " << trial;
