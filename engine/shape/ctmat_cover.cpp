@@ -313,6 +313,49 @@ void erase_circle(std::vector<Circle>& v, std::vector<Circle>& original, std::ve
 
 }  // namespace
 
+namespace {
+
+// A single tuple's best shape does not depend on which medial circles it came from, but the
+// per-circle search cannot walk a corner circle across the shape. So a second start is tried:
+// two circles on the principal axis of the points, as wide as the shape, near its two ends.
+void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
+                    std::vector<Circle>& circles, const std::vector<CoverEdge>& edges) {
+    const std::vector<Vec2>& pts = problem.points;
+    if (pts.size() < 3) return;
+    Vec2 mean = Vec2::Zero();
+    for (const Vec2& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const Vec2& p : pts) {
+        const Vec2 d = p - mean;
+        sxx += d.x() * d.x(), sxy += d.x() * d.y(), syy += d.y() * d.y();
+    }
+    const double th = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    const Vec2 u(std::cos(th), std::sin(th));
+    double lo = INFINITY, hi = -INFINITY, w = 0.0;
+    for (const Vec2& p : pts) {
+        lo = std::min(lo, (p - mean).dot(u));
+        hi = std::max(hi, (p - mean).dot(u));
+        w = std::max(w, std::abs(cross(u, p - mean)));
+    }
+    const double a = std::min(lo + w, 0.5 * (lo + hi)), b = std::max(hi - w, 0.5 * (lo + hi));
+    std::vector<Circle> start = original;
+    std::vector<Circle> start_orig = original;
+    start[edges[0][0]] = Circle{mean + a * u, w};
+    start[edges[0][1]] = Circle{mean + b * u, w};
+    start_orig[edges[0][0]] = start[edges[0][0]];
+    start_orig[edges[0][1]] = start[edges[0][1]];
+    optimise_cover(problem, start_orig, start, edges, 3);
+    std::vector<Circle> current = circles;
+    optimise_cover(problem, original, current, edges, 3);
+    if (tuples_union_area(tuples_of(start, edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
+        circles = start;
+        original = start_orig;
+    }
+}
+
+}  // namespace
+
 void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
                   std::vector<Circle>& circles, std::vector<CoverEdge>& edges, int max_tuples) {
     if (max_tuples <= 0) return;
@@ -323,8 +366,14 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
         int best_drop = -1;
         for (const CoverEdge& e : edges) {
             if (e[0] == e[1]) continue;
+            // Only the smaller medial circle of a tuple may go: the larger one carries more
+            // of the shape, and keeping it avoids greedy paths that end with a corner circle
+            // and a grown disc instead of the shape's main axis.
             for (int side = 0; side < 2; ++side) {
                 const int keep = e[side], drop = e[1 - side];
+                if (original[drop].r > original[keep].r ||
+                    (original[drop].r == original[keep].r && drop < keep))
+                    continue;
                 std::vector<CoverEdge> cand_edges = contract(edges, drop, keep);
                 // Re-optimise from the medial circles, not from the grown ones: a grown circle
                 // would trap the search in the previous cover's shape.
@@ -344,6 +393,7 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
         edges = std::move(best_edges);
         erase_circle(circles, original, edges, best_drop);
     }
+    if (edges.size() == 1 && edges[0][0] != edges[0][1]) try_axis_tuple(problem, original, circles, edges);
 }
 
 }  // namespace matrvo
