@@ -42,7 +42,7 @@ std::string shape_svg(const ShapeModel& m, const AreaRatios& r) {
     const Box2 box = drawing_box(m);
     const double span_x = std::max(box.size().x(), 1e-3), span_y = std::max(box.size().y(), 1e-3);
     const double scale = std::min(900.0 / span_x, 700.0 / span_y);
-    SvgCanvas svg(box, scale, 20.0, 64.0);
+    SvgCanvas svg(box, scale, 20.0, 64.0, 820.0);  // wide enough for the legend
 
     const SvgStyle outline{"#777777", "black", 1.5, 0.3, ""};
     const SvgStyle tuple{"#1f77b4", "#1f77b4", 1.2, 0.12, ""};

@@ -1,5 +1,6 @@
 #include "cli/svg_writer.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -24,15 +25,18 @@ std::string pt(const Vec2& p) { return num(p.x()) + "," + num(p.y()); }
 
 }  // namespace
 
-SvgCanvas::SvgCanvas(const Box2& world, double scale, double margin, double top_band)
+SvgCanvas::SvgCanvas(const Box2& world, double scale, double margin, double top_band,
+                     double min_width)
     : world_(world), scale_(scale), margin_(margin), top_(top_band) {
-    width_ = world.size().x() * scale + 2 * margin;
+    const double drawing = world.size().x() * scale + 2 * margin;
+    width_ = std::max(drawing, min_width);
+    left_ = margin + 0.5 * (width_ - drawing);
     height_ = world.size().y() * scale + 2 * margin + top_band;
 }
 
 Vec2 SvgCanvas::to_px(const Vec2& w) const {
     // World y points up, SVG y points down.
-    return Vec2(margin_ + (w.x() - world_.min.x()) * scale_,
+    return Vec2(left_ + (w.x() - world_.min.x()) * scale_,
                 top_ + margin_ + (world_.max.y() - w.y()) * scale_);
 }
 

@@ -24,8 +24,10 @@ struct SvgStyle {
 class SvgCanvas {
 public:
     // `world` is shown with `scale` pixels per metre, `margin` pixels around it and `top_band`
-    // extra pixels above it for a title and a legend.
-    SvgCanvas(const Box2& world, double scale, double margin, double top_band);
+    // extra pixels above it for a title and a legend; the picture is at least `min_width`
+    // pixels wide (the drawing is then centred).
+    SvgCanvas(const Box2& world, double scale, double margin, double top_band,
+              double min_width = 0.0);
 
     double width_px() const { return width_; }
     double height_px() const { return height_; }
@@ -48,7 +50,7 @@ public:
 private:
     static std::string attrs(const SvgStyle& s, const std::string& cls);
     Box2 world_;
-    double scale_, margin_, top_;
+    double scale_, margin_, top_, left_;
     double width_, height_;
     std::ostringstream body_;
 };
