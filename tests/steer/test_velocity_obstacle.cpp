@@ -201,6 +201,64 @@ TEST(VelocityObstacle, KnownDiscAndObstacleAnswers) {
     EXPECT_LT(cross(w.direction, Vec2(1.01, 0.5) - w.point), 0.0);
 }
 
+// ORCA's closed form for two discs (van den Berg et al. 2011, Sec. 5.2), written from the paper:
+// project w = v - p / tau onto the cut-off circle when it lies in the front sector, otherwise onto
+// the nearer leg; when overlapping, onto the circle of time step dt.
+HalfPlane orca_closed_form(const Circle& a, const Circle& b, const Vec2& va, const Vec2& vb,
+                           double tau, double dt) {
+    const Vec2 p = b.c - a.c, v = va - vb;
+    const double R = a.r + b.r, d2 = p.squaredNorm();
+    Vec2 dir, u;
+    if (d2 > R * R) {
+        const Vec2 w = v - p / tau;
+        const double w2 = w.squaredNorm(), dot = w.dot(p);
+        if (dot < 0 && dot * dot > R * R * w2) {
+            const Vec2 uw = w / std::sqrt(w2);
+            dir = Vec2(uw.y(), -uw.x());
+            u = (R / tau - std::sqrt(w2)) * uw;
+        } else {
+            const double leg = std::sqrt(d2 - R * R);
+            if (cross(p, w) > 0)
+                dir = Vec2(p.x() * leg - p.y() * R, p.x() * R + p.y() * leg) / d2;
+            else
+                dir = -Vec2(p.x() * leg + p.y() * R, -p.x() * R + p.y() * leg) / d2;
+            u = v.dot(dir) * dir - v;
+        }
+    } else {
+        const Vec2 w = v - p / dt;
+        const Vec2 uw = w / w.norm();
+        dir = Vec2(uw.y(), -uw.x());
+        u = (R / dt - w.norm()) * uw;
+    }
+    return {va + 0.5 * u, dir};
+}
+
+TEST(VelocityObstacle, DiscPairsMatchOrcaClosedForm) {
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<double> pos(-6, 6), rad(0.2, 1.5), vel(-2, 2);
+    int same = 0, inside = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const Circle a{Vec2(pos(rng), pos(rng)), rad(rng)}, b{Vec2(pos(rng), pos(rng)), rad(rng)};
+        const Vec2 va(vel(rng), vel(rng)), vb(vel(rng), vel(rng));
+        const double tau = 3.0, dt = 0.1;
+        const HalfPlane mine = disc_pair_half_plane(a, b, {va, vb, tau, dt, 0.5});
+        const HalfPlane orca = orca_closed_form(a, b, va, vb, tau, dt);
+        const Circle mc{b.c - a.c, a.r + b.r};
+        const VoNearest r = vo_nearest(CircleHullView{&mc, nullptr, 1}, va - vb, tau, dt);
+        if (r.inside && !r.overlapping) {
+            // ORCA's point is on the VO boundary but not always the nearest one from inside.
+            ++inside;
+            ASSERT_LE(2.0 * (mine.point - va).norm(), 2.0 * (orca.point - va).norm() + 1e-9) << trial;
+            continue;
+        }
+        ++same;
+        ASSERT_NEAR((mine.point - orca.point).norm(), 0.0, 1e-9) << trial;
+        ASSERT_NEAR((mine.direction - orca.direction).norm(), 0.0, 1e-9) << trial;
+    }
+    EXPECT_GT(same, 10000);
+    EXPECT_GT(inside, 500);
+}
+
 TEST(VelocityObstacle, BoundingDiscAndSkipTest) {
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> ang(0, 2 * M_PI);
