@@ -359,6 +359,11 @@ void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
 void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
                   std::vector<Circle>& circles, std::vector<CoverEdge>& edges, int max_tuples) {
     if (max_tuples <= 0) return;
+    // Trials only rank contractions: a third of the points is enough for that and three times
+    // cheaper; the final optimisation and the repair use every point.
+    CoverProblem coarse;
+    coarse.size = problem.size;
+    for (std::size_t k = 0; k < problem.points.size(); k += 3) coarse.points.push_back(problem.points[k]);
     while (static_cast<int>(edges.size()) > max_tuples) {
         double best_area = std::numeric_limits<double>::infinity();
         std::vector<Circle> best_circles;
@@ -378,7 +383,7 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
                 // Re-optimise from the medial circles, not from the grown ones: a grown circle
                 // would trap the search in the previous cover's shape.
                 std::vector<Circle> cand = original;
-                optimise_cover(problem, original, cand, cand_edges, 2);
+                optimise_cover(coarse, original, cand, cand_edges, 2);
                 const double a = tuples_union_area(tuples_of(cand, cand_edges), 512);
                 if (a < best_area) {
                     best_area = a;
