@@ -340,6 +340,26 @@ struct Simulation::Impl {
         return wrap_angle(s.heading + std::clamp(delta, -max_turn, max_turn));
     }
 
+    // See SimParams::sidestep. Only the objective changes: the result still satisfies every
+    // half-plane the first solve had (or is the same least-penetration point when infeasible).
+    Vec2 sidestep(std::uint32_t a, const Vec2& v, std::size_t n_obst, WorkerScratch& w) {
+        const Vec2& pref = d_pref[a];
+        const double speed = pref.norm();
+        if (!w.lp.feasible || speed < 1e-9 || d_neigh_count[a] == 0) return v;
+        if (v.dot(pref) >= 0.25 * speed * speed) return v;
+        const std::uint32_t b = w.neighbours[0].index;  // nearest neighbour
+        const Vec2 dir = pref / speed;
+        const Vec2 away = d_bound[a].c - d_bound[b].c;
+        Vec2 side = perp(dir);             // left of the preferred direction
+        if (side.dot(away) <= 0) side = -side;  // away from the neighbour; right when aligned
+        const Vec2 v2 = solve_velocity(w.lines, n_obst, d_max_speed[a], pref + speed * side, w.lp);
+        if (!w.lp.feasible) {
+            w.lp.feasible = true;  // keep the first, feasible answer
+            return v;
+        }
+        return v2;
+    }
+
     void compute(double dt) {
         ensure_threads();
         ensure_ervo_tables();
@@ -354,7 +374,8 @@ struct Simulation::Impl {
             for (std::size_t i = begin; i < end; ++i) {
                 const auto a = static_cast<std::uint32_t>(i);
                 const std::size_t n_obst = build_lines(f, a, w);
-                const Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
+                Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
+                if (params.sidestep) v = sidestep(a, v, n_obst, w);
                 d_new_vel[a] = v;
                 d_new_heading[a] = heading_after(a, v, dt);
                 w.neighbour_count += d_neigh_count[a];

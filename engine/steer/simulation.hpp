@@ -46,6 +46,13 @@ struct SimParams {
     double neighbour_dist = 10.0;  // m, between bounding discs (surface to surface)
     int max_neighbours = 10;       // nearest first
     int threads = 1;               // worker threads for compute_velocities (>= 1)
+    // Reciprocal methods stall when a flat face blocks the preferred direction head-on: the
+    // point of the permitted region closest to the preferred velocity is "stop", sideways motion
+    // only moves away from it. When an agent's progress falls below a quarter of its preferred
+    // speed, it re-solves the same program with the preferred velocity turned 45 degrees away
+    // from its nearest neighbour (to its right when exactly aligned). The constraints are
+    // unchanged, so collision avoidance is unaffected; set false for the plain behaviour.
+    bool sidestep = true;
 };
 
 // Counters of the last compute_velocities call (cheap; for tests and benchmarks).
