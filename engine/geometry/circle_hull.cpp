@@ -13,16 +13,6 @@ double CircleHullView::support(const Vec2& n) const {
     return h;
 }
 
-bool in_normal_interval(const Vec2& d, const Vec2& a, const Vec2& b) {
-    const double ab = cross(a, b);
-    if (ab > 0.0 || (ab == 0.0 && a.dot(b) > 0.0)) {
-        // Interval shorter than pi: d must be left of a and right of b, on a's side.
-        return cross(a, d) >= 0.0 && cross(d, b) >= 0.0 && (d.dot(a) > 0.0 || d.dot(b) > 0.0 || ab > 0.0);
-    }
-    // Interval of pi or more: d is in it unless strictly inside the complement (b -> a).
-    return !(cross(b, d) > 0.0 && cross(d, a) > 0.0);
-}
-
 Vec2 outer_tangent_normal(const Circle& a, const Circle& b) {
     const Vec2 d = b.c - a.c;
     const double len = d.norm();
@@ -121,8 +111,14 @@ void tuple_hull(const Circle& a, const Circle& b, TupleHull& out) {
         out.push(a.r >= b.r ? a : b, Vec2::UnitX());
         return;
     }
-    out.push(a, outer_tangent_normal(a, b));
-    out.push(b, outer_tangent_normal(b, a));
+    // Both tangents at once (the hot path of tuple-pair sums): n = s dir +- c right(dir) with
+    // s = (r_a - r_b) / |d|, as in outer_tangent_normal.
+    const Vec2 dir = (b.c - a.c) / d;
+    const double sn = std::clamp((a.r - b.r) / d, -1.0, 1.0);
+    const double cs = std::sqrt(std::max(0.0, 1.0 - sn * sn));
+    const Vec2 right(dir.y(), -dir.x());
+    out.push(a, sn * dir + cs * right);
+    out.push(b, sn * dir - cs * right);
 }
 
 void segment_hull(const Vec2& p, const Vec2& q, double r, TupleHull& out) {

@@ -47,8 +47,18 @@ inline double ccw_pseudo_angle(const Vec2& from, const Vec2& to) {
     return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
 }
 
-// True when unit vector d lies in the counter-clockwise normal interval from a to b.
-bool in_normal_interval(const Vec2& d, const Vec2& a, const Vec2& b);
+// True when direction d (any length > 0) lies in the counter-clockwise normal interval from unit
+// vector a to unit vector b. Only signs of cross and dot products are used.
+inline bool in_normal_interval(const Vec2& d, const Vec2& a, const Vec2& b) {
+    const double ab = cross(a, b);
+    if (ab > 0.0 || (ab == 0.0 && a.dot(b) > 0.0)) {
+        // Interval shorter than pi: d must be left of a and right of b, on a's side.
+        return cross(a, d) >= 0.0 && cross(d, b) >= 0.0 &&
+               (ab > 0.0 || d.dot(a) > 0.0 || d.dot(b) > 0.0);
+    }
+    // Interval of pi or more: d is in it unless strictly inside the complement (b -> a).
+    return !(cross(b, d) > 0.0 && cross(d, a) > 0.0);
+}
 
 // Outward normal of the outer tangent segment going counter-clockwise from circle a to circle b.
 // Requires |a.c - b.c| > |a.r - b.r| (neither circle inside the other).

@@ -42,8 +42,9 @@ bool cone_legs(const CircleHullView& m, Legs& legs) {
     }
     // Verify: every circle lies right of the left leg and left of the right leg, and the cone is
     // narrower than pi. This fails whenever the origin is inside M (no line through it separates).
-    double scale = 0.0;
-    for (int k = 0; k < m.size; ++k) scale = std::max(scale, m.circle[k].c.norm() + m.circle[k].r);
+    double scale = 0.0;  // an upper bound of |c| + r suffices for a tolerance
+    for (int k = 0; k < m.size; ++k)
+        scale = std::max(scale, std::abs(m.circle[k].c.x()) + std::abs(m.circle[k].c.y()) + m.circle[k].r);
     const double tol = 1e-12 * scale;
     const Vec2 nl = perp(legs.left_dir), nr = -perp(legs.right_dir);
     if (m.support(nl) > tol || m.support(nr) > tol) return false;
@@ -74,12 +75,15 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
     for (int k = 0; k < m.size; ++k) {
         const Circle& c = m.circle[k];
         const Vec2 d = p - c.c;
-        const double len = d.norm();
-        if (len > 0.0) {
-            const Vec2 dir = d / len;
-            const bool owned = m.size == 1 ||
-                               in_normal_interval(dir, m.normal[(k + m.size - 1) % m.size], m.normal[k]);
-            if (owned && c.c.dot(dir) + c.r < 0.0) take(best, p, c.c + c.r * dir, dir);
+        // The ownership test needs only signs, so the square root is taken for owners only.
+        const bool owned = m.size == 1 ||
+                           in_normal_interval(d, m.normal[(k + m.size - 1) % m.size], m.normal[k]);
+        if (owned) {
+            const double len = d.norm();
+            if (len > 0.0) {
+                const Vec2 dir = d / len;
+                if (c.c.dot(dir) + c.r < 0.0) take(best, p, c.c + c.r * dir, dir);
+            }
         }
         if (m.size == 1) break;
         const Vec2& n = m.normal[k];
