@@ -88,6 +88,7 @@ Ctmat build_ctmat(const Polygon& outline, const CtmatOptions& options) {
     merge_tuples(problem, original, circles, edges, options.max_tuples);
     optimise_cover(problem, original, circles, edges, 3);
     repair_cover(problem, circles, edges);
+    prune_tuples(problem, circles, edges);
     out.circles = circles;
     for (const auto& e : edges) out.tuples.push_back({e[0], e[1]});
     return out;

@@ -243,7 +243,65 @@ bool cover_holes(const CoverProblem& problem, std::vector<Circle>& circles,
     return changed;
 }
 
+// The exact containment test of repair_cover, without repairing: every problem segment is
+// covered and no hole probe is uncovered.
+bool union_covers(const CoverProblem& problem, const std::vector<Tuple>& tuples) {
+    for (const auto& seg : problem.segments)
+        if (!tuples_cover_segment(tuples, seg[0], seg[1])) return false;
+    if (problem.outline.size() < 3) return true;
+    const double eps = 1e-7 * problem.size;
+    for (std::size_t i = 0; i < tuples.size(); ++i) {
+        for (std::size_t j = i + 1; j < tuples.size(); ++j) {
+            for (const Vec2& x : tuple_boundary_crossings(tuples[i], tuples[j])) {
+                const Vec2 w = tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
+                if (w.norm() < 1e-9) continue;
+                const Vec2 probe = x + eps * w.normalized();
+                if (!contains_point(problem.outline, probe)) continue;
+                bool covered = false;
+                for (const Tuple& t : tuples) covered = covered || tuple_signed_distance(t, probe) <= 0.0;
+                if (!covered) return false;
+            }
+        }
+    }
+    return true;
+}
+
 }  // namespace
+
+void prune_tuples(const CoverProblem& problem, std::vector<Circle>& circles,
+                  std::vector<CoverEdge>& edges) {
+    std::vector<int> order(edges.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    const std::vector<Tuple> all = tuples_of(circles, edges);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return tuple_area(all[a]) < tuple_area(all[b]); });
+    std::vector<char> kept(edges.size(), 1);
+    std::vector<Tuple> rest;
+    for (int e : order) {
+        if (edges.size() - std::count(kept.begin(), kept.end(), 0) <= 1) break;
+        rest.clear();
+        for (std::size_t k = 0; k < edges.size(); ++k)
+            if (kept[k] && static_cast<int>(k) != e) rest.push_back(all[k]);
+        if (union_covers(problem, rest)) kept[e] = 0;
+    }
+    std::vector<CoverEdge> out_edges;
+    for (std::size_t k = 0; k < edges.size(); ++k)
+        if (kept[k]) out_edges.push_back(edges[k]);
+    // Renumber the circles that are still used.
+    std::vector<int> idx(circles.size(), -1);
+    std::vector<Circle> out_circles;
+    for (CoverEdge& e : out_edges) {
+        for (int& v : e) {
+            if (idx[v] < 0) {
+                idx[v] = static_cast<int>(out_circles.size());
+                out_circles.push_back(circles[v]);
+            }
+            v = idx[v];
+        }
+    }
+    circles = std::move(out_circles);
+    edges = std::move(out_edges);
+}
 
 bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
                   const std::vector<CoverEdge>& edges) {

@@ -42,6 +42,11 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
 bool repair_cover(const CoverProblem& problem, std::vector<Circle>& circles,
                   const std::vector<CoverEdge>& edges);
 
+// Drops, smallest first, every tuple that the others already cover (by repair_cover's exact
+// test), then the circles no tuple uses. Run after repair_cover: containment is kept.
+void prune_tuples(const CoverProblem& problem, std::vector<Circle>& circles,
+                  std::vector<CoverEdge>& edges);
+
 // Contract tuples (drop one circle of a tuple, its neighbours pass to the other, as in the
 // Gamma filter) choosing each time the contraction whose re-optimised union area is smallest,
 // until at most max_tuples tuples remain (never fewer than one).

@@ -113,6 +113,16 @@ TEST(Ctmat, NearCircleCollapsesToOneCircle) {
     EXPECT_TRUE(contains_polygon(ct, p, kRelTol * 2));
 }
 
+TEST(Ctmat, RedundantTuplesArePruned) {
+    // A fine 64-gon: its central circle alone holds it once grown, the ear tuples are dropped.
+    Polygon p;
+    for (int k = 0; k < 64; ++k) p.emplace_back(std::cos(2 * kPi * k / 64), 0.999 * std::sin(2 * kPi * k / 64));
+    const Ctmat ct = build_ctmat(p);
+    EXPECT_EQ(ct.tuples.size(), 1u);
+    EXPECT_LT(ratio(ct, p), 1.01);
+    EXPECT_TRUE(contains_polygon(ct, p, kRelTol * 2));
+}
+
 TEST(Ctmat, SedanTargetWithTwoTuples) {
     CtmatOptions o;
     o.max_tuples = 2;
