@@ -34,8 +34,10 @@ std::string slurp(const fs::path& p) {
     return s.str();
 }
 
+// One scratch directory per test: ctest runs tests as parallel processes.
 fs::path tmp_dir() {
-    const fs::path d = fs::path(MATRVO_TEST_TMP) / "cmd_ctmat";
+    const fs::path d = fs::path(MATRVO_TEST_TMP) / "cmd_ctmat" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(d);
     return d;
 }
