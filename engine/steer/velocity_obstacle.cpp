@@ -20,7 +20,10 @@ struct Legs {
 };
 
 bool cone_legs(const CircleHullView& m, Legs& legs) {
-    bool first = true;
+    // Unnormalised tangent directions (length |c|^2) are compared by the sign of their cross
+    // product; only the two winners are normalised.
+    Vec2 left_raw = Vec2::Zero(), right_raw = Vec2::Zero();
+    double left_d2 = 1.0, right_d2 = 1.0;
     for (int k = 0; k < m.size; ++k) {
         const Vec2& c = m.circle[k].c;
         const double r = m.circle[k].r;
@@ -28,18 +31,21 @@ bool cone_legs(const CircleHullView& m, Legs& legs) {
         const double l2 = d2 - r * r;
         if (!(l2 > 0.0)) return false;  // the origin is inside circle k
         const double len = std::sqrt(l2);
-        const Vec2 left = (len * c + r * perp(c)) / d2;
-        const Vec2 right = (len * c - r * perp(c)) / d2;
-        if (first || cross(legs.left_dir, left) > 0.0) {
-            legs.left_dir = left;
+        const Vec2 left = len * c + r * perp(c);
+        const Vec2 right = len * c - r * perp(c);
+        if (k == 0 || cross(left_raw, left) > 0.0) {
+            left_raw = left;
+            left_d2 = d2;
             legs.left_len = len;
         }
-        if (first || cross(legs.right_dir, right) < 0.0) {
-            legs.right_dir = right;
+        if (k == 0 || cross(right_raw, right) < 0.0) {
+            right_raw = right;
+            right_d2 = d2;
             legs.right_len = len;
         }
-        first = false;
     }
+    legs.left_dir = left_raw / left_d2;
+    legs.right_dir = right_raw / right_d2;
     // Verify: every circle lies right of the left leg and left of the right leg, and the cone is
     // narrower than pi. This fails whenever the origin is inside M (no line through it separates).
     double scale = 0.0;  // an upper bound of |c| + r suffices for a tolerance

@@ -259,6 +259,39 @@ TEST(VelocityObstacle, DiscPairsMatchOrcaClosedForm) {
     EXPECT_GT(inside, 500);
 }
 
+TEST(VelocityObstacle, NearlyTouchingShapesGiveFiniteConstraints) {
+    // Gaps from -1e-6 to 1e-6 (dense crowds): finite planes, unit normals, and an approaching
+    // relative velocity is never permitted.
+    std::mt19937 rng(43);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), g(-1e-6, 1e-6), vel(-2, 2);
+    for (int trial = 0; trial < 5000; ++trial) {
+        const Circle a0 = random_circle(rng, 1.0), a1 = random_circle(rng, 1.0);
+        Circle b0 = random_circle(rng, 1.0), b1 = random_circle(rng, 1.0);
+        TupleSum m0;
+        tuple_minkowski_difference(b0, b1, a0, a1, m0);
+        // Translate B so that the support point q of M in direction -dir lands at gap * dir: the
+        // origin is then `gap` outside M (inside when negative) along M's outward normal -dir.
+        const double t = ang(rng);
+        const Vec2 dir(std::cos(t), std::sin(t));
+        int k = 0;
+        for (int i = 1; i < m0.size(); ++i)
+            if (m0.circle(i).c.dot(-dir) + m0.circle(i).r > m0.circle(k).c.dot(-dir) + m0.circle(k).r) k = i;
+        const Vec2 q = m0.circle(k).c - m0.circle(k).r * dir;
+        const Vec2 shift = g(rng) * dir - q;
+        b0.c += shift;
+        b1.c += shift;
+        TupleSum m;
+        tuple_minkowski_difference(b0, b1, a0, a1, m);
+        const Vec2 v(vel(rng), vel(rng));
+        const VoNearest r = vo_nearest(m.view(), v, 3.0, 0.1);
+        ASSERT_TRUE(std::isfinite(r.u.x()) && std::isfinite(r.u.y())) << trial;
+        ASSERT_NEAR(r.normal.norm(), 1.0, 1e-9) << trial;
+        const HalfPlane hp = half_plane_from(v, r, 1.0);  // v_A = v, v_B = 0, full share
+        // Relative velocity straight into B at 1 m/s is forbidden.
+        ASSERT_LT(cross(hp.direction, dir - hp.point), 1e-9) << trial;
+    }
+}
+
 TEST(VelocityObstacle, BoundingDiscAndSkipTest) {
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> ang(0, 2 * M_PI);
