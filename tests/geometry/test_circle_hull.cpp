@@ -143,6 +143,30 @@ TEST(CircleHull, DropsContainedCircles) {
     EXPECT_DOUBLE_EQ(t.circle(0).r, 2.0);
 }
 
+TEST(CircleHull, DegenerateConfigurations) {
+    // Equal circles in a row (cotangent): the two ends; a grid of points: the four corners;
+    // every input circle touching the hull's boundary from inside.
+    std::vector<Circle> row;
+    for (int i = 0; i < 10; ++i) row.push_back({Vec2(0.5 * i, 1.0), 0.3});
+    CircleHull h;
+    ASSERT_TRUE(circle_hull(row, h));
+    EXPECT_EQ(h.size(), 2);
+    std::vector<Circle> grid;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) grid.push_back({Vec2(i, j), 0.0});
+    ASSERT_TRUE(circle_hull(grid, h));
+    EXPECT_EQ(h.size(), 4);
+    for (const Circle& c : grid) EXPECT_LE(signed_distance(h.view(), c.c), 1e-12);
+    // A big circle with small ones poking out on opposite sides: the big one appears twice.
+    const std::vector<Circle> poke{{Vec2(0, 0), 2.0}, {Vec2(2.2, 0), 0.5}, {Vec2(-2.2, 0), 0.5}};
+    ASSERT_TRUE(circle_hull(poke, h));
+    EXPECT_EQ(h.size(), 4);
+    for (int i = 0; i < 360; ++i) {
+        const Vec2 n(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+        ASSERT_NEAR(h.support(n), brute_support(poke, n), 1e-12);
+    }
+}
+
 TEST(CircleHull, RejectsBadInput) {
     CircleHull h;
     EXPECT_FALSE(circle_hull(std::vector<Circle>{}, h));
