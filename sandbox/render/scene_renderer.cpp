@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -57,6 +58,7 @@ SceneRenderer::SceneRenderer(const std::filesystem::path& dir) {
     hull_prog_ = load_program(dir, "hull");
     ellipse_prog_ = load_program(dir, "ellipse");
     seg_prog_ = load_program(dir, "segment");
+    sprite_prog_ = load_program(dir, "sprite");
 
     // Outlines: per-vertex local position + per-instance pose and colour.
     auto make_poly_vao = [](GLuint& vao, GLuint& vbo, GLuint& pose_vbo) {
@@ -76,6 +78,11 @@ SceneRenderer::SceneRenderer(const std::filesystem::path& dir) {
     const PoseInstance identity{0.f, 0.f, 1.f, 0.f, palette::obstacle};
     glBindBuffer(GL_ARRAY_BUFFER, obst_pose_vbo_);
     glBufferData(GL_ARRAY_BUFFER, sizeof(identity), &identity, GL_STATIC_DRAW);
+    // Trails are 1-pixel GL_LINES in world coordinates (far fewer primitives than quads).
+    make_poly_vao(trail_vao_, trail_vbo_, trail_pose_vbo_);
+    const PoseInstance trail{0.f, 0.f, 1.f, 0.f, palette::trail};
+    glBindBuffer(GL_ARRAY_BUFFER, trail_pose_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(trail), &trail, GL_STATIC_DRAW);
 
     glGenVertexArrays(1, &hull_vao_);
     glGenBuffers(1, &hull_vbo_);
@@ -105,15 +112,26 @@ SceneRenderer::SceneRenderer(const std::filesystem::path& dir) {
 }
 
 SceneRenderer::~SceneRenderer() {
+    release_sprites();
     const GLuint bufs[] = {mesh_vbo_, pose_vbo_, obst_vbo_, obst_pose_vbo_, hull_vbo_,
-                           ellipse_vbo_, seg_vbo_};
-    glDeleteBuffers(7, bufs);
-    const GLuint vaos[] = {poly_vao_, obst_vao_, hull_vao_, ellipse_vao_, seg_vao_};
-    glDeleteVertexArrays(5, vaos);
-    for (GLuint p : {poly_prog_, hull_prog_, ellipse_prog_, seg_prog_}) glDeleteProgram(p);
+                           ellipse_vbo_, seg_vbo_, trail_vbo_, trail_pose_vbo_};
+    glDeleteBuffers(9, bufs);
+    const GLuint vaos[] = {poly_vao_, obst_vao_, hull_vao_, ellipse_vao_, seg_vao_, trail_vao_};
+    glDeleteVertexArrays(6, vaos);
+    for (GLuint p : {poly_prog_, hull_prog_, ellipse_prog_, seg_prog_, sprite_prog_})
+        glDeleteProgram(p);
+}
+
+void SceneRenderer::release_sprites() {
+    for (MeshRange& m : meshes_) {
+        if (m.tex) glDeleteTextures(1, &m.tex);
+        if (m.fbo) glDeleteFramebuffers(1, &m.fbo);
+        m.tex = m.fbo = 0;
+    }
 }
 
 void SceneRenderer::invalidate_meshes() {
+    release_sprites();
     mesh_index_.clear();
     meshes_.clear();
     mesh_vertices_.clear();
@@ -199,14 +217,16 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
     ellipses_.clear();
     if (L.grid) add_grid(cam);
 
+    trail_vertices_.clear();
     if (L.trails && scene.trail_offsets.size() == n + 1) {
         for (std::size_t k = 0; k < n; ++k)
             for (int i = scene.trail_offsets[k] + 1; i < scene.trail_offsets[k + 1]; ++i) {
                 const Vec2& a = scene.trail_points[static_cast<std::size_t>(i - 1)];
                 const Vec2& b = scene.trail_points[static_cast<std::size_t>(i)];
-                under_.push_back({static_cast<float>(a.x()), static_cast<float>(a.y()),
-                                  static_cast<float>(b.x()), static_cast<float>(b.y()), 1.5f,
-                                  palette::trail});
+                for (const Vec2* p : {&a, &b}) {
+                    trail_vertices_.push_back(static_cast<float>(p->x()));
+                    trail_vertices_.push_back(static_cast<float>(p->y()));
+                }
             }
     }
 
@@ -214,6 +234,9 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
     agent_mesh_.resize(n);
     for (std::size_t k = 0; k < n; ++k)
         agent_mesh_[k] = scene.agents[k].shape ? mesh_for(scene.agents[k].shape) : -1;
+    mesh_shape_.assign(meshes_.size(), nullptr);
+    for (std::size_t k = 0; k < n; ++k)
+        if (agent_mesh_[k] >= 0) mesh_shape_[static_cast<std::size_t>(agent_mesh_[k])] = scene.agents[k].shape;
     mesh_count_.assign(meshes_.size(), 0);
     for (int m : agent_mesh_)
         if (m >= 0) ++mesh_count_[static_cast<std::size_t>(m)];
@@ -222,7 +245,7 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
     poses_.resize(static_cast<std::size_t>(mesh_base_.back()));
     mesh_count_.assign(meshes_.size(), 0);
 
-    const float dot_r = static_cast<float>(2.0 / cam.px_per_m);
+    const float dot_r = static_cast<float>(2.5 / cam.px_per_m);
     for (std::size_t k = 0; k < n; ++k) {
         const AgentView& a = scene.agents[k];
         if (!a.shape) continue;
@@ -232,27 +255,6 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
             static_cast<float>(a.position.x()), static_cast<float>(a.position.y()),
             static_cast<float>(cs), static_cast<float>(sn), fill_for(a)};
 
-        const auto& circles = a.shape->ctmat.circles;
-        for (const TupleIndex& t : a.shape->ctmat.tuples) {
-            if (t.i < 0 || t.j < 0 || static_cast<std::size_t>(std::max(t.i, t.j)) >= circles.size())
-                continue;
-            const Circle& ci = circles[static_cast<std::size_t>(t.i)];
-            const Circle& cj = circles[static_cast<std::size_t>(t.j)];
-            const Vec2 wi = to_world(a, cs, sn, ci.c), wj = to_world(a, cs, sn, cj.c);
-            if (L.tuples)
-                tuples_.push_back({{static_cast<float>(wi.x()), static_cast<float>(wi.y()),
-                                    static_cast<float>(ci.r)},
-                                   {static_cast<float>(wj.x()), static_cast<float>(wj.y()),
-                                    static_cast<float>(cj.r)},
-                                   palette::tuple_fill, palette::tuple_stroke});
-            if (L.medial_axis && t.i != t.j) add_segment(wi, wj, 1.5f, palette::medial_axis);
-        }
-        if (L.medial_axis)
-            for (const Circle& c : circles) {
-                const Vec2 w = to_world(a, cs, sn, c.c);
-                const float p[3] = {static_cast<float>(w.x()), static_cast<float>(w.y()), dot_r};
-                rings_.push_back({{p[0], p[1], p[2]}, {p[0], p[1], p[2]}, palette::medial_axis, 0u});
-            }
         if (L.discs) {
             const Vec2 w = to_world(a, cs, sn, a.shape->disc.c);
             const float p[3] = {static_cast<float>(w.x()), static_cast<float>(w.y()),
@@ -269,9 +271,8 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
         if (L.velocities && a.velocity.squaredNorm() > 1e-12)
             add_segment(a.position, a.position + a.velocity, 1.5f, palette::velocity);
         if (L.goals && a.has_goal) {
-            const double s = 5.0 / cam.px_per_m;
-            add_segment(a.goal - Vec2(s, s), a.goal + Vec2(s, s), 1.5f, palette::goal);
-            add_segment(a.goal - Vec2(s, -s), a.goal + Vec2(s, -s), 1.5f, palette::goal);
+            const float g[3] = {static_cast<float>(a.goal.x()), static_cast<float>(a.goal.y()), dot_r};
+            rings_.push_back({{g[0], g[1], g[2]}, {g[0], g[1], g[2]}, palette::goal, 0u});
         }
         if (a.selected) {
             const Polygon& o = a.shape->outline;
@@ -290,14 +291,131 @@ void SceneRenderer::draw_polys(const Camera& cam) {
         glBindVertexArray(obst_vao_);
         glDrawArraysInstanced(GL_TRIANGLES, 0, obstacle_vertex_count_, 1);
     }
-    if (poses_.empty() || !draw_outlines_) return;
+    if (!trail_vertices_.empty()) {
+        glBindVertexArray(trail_vao_);
+        stream(trail_vbo_, trail_vertices_);
+        glDrawArraysInstanced(GL_LINES, 0, static_cast<GLsizei>(trail_vertices_.size() / 2), 1);
+    }
+}
+
+void SceneRenderer::update_sprite(MeshRange& m, const ShapeModel& shape, double px_per_m) {
+    // Extent: outline and circles, plus a margin for the strokes.
+    Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (const Vec2& v : shape.outline) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    for (const Circle& c : shape.ctmat.circles) {
+        lo = lo.cwiseMin(c.c - Vec2(c.r, c.r));
+        hi = hi.cwiseMax(c.c + Vec2(c.r, c.r));
+    }
+    if (lo.x() > hi.x()) return;
+    const Vec2 ext = (hi - lo).cwiseMax(Vec2(1e-3, 1e-3));
+    // One texel per screen pixel, within 16..1024 texels on the long side.
+    const double want = std::clamp(px_per_m, 16.0 / ext.maxCoeff(), 1024.0 / ext.maxCoeff());
+    if (m.tex && want < 1.4 * m.texel_per_m && want > m.texel_per_m / 1.4) return;
+    const double margin = 3.0 / want;
+    lo -= Vec2(margin, margin);
+    hi += Vec2(margin, margin);
+    m.tw = std::max(4, static_cast<int>(std::ceil((hi.x() - lo.x()) * want)));
+    m.th = std::max(4, static_cast<int>(std::ceil((hi.y() - lo.y()) * want)));
+    hi = lo + Vec2(m.tw, m.th) / want;  // whole texels
+    m.lo = lo;
+    m.hi = hi;
+    m.texel_per_m = want;
+
+    if (!m.tex) {
+        glGenTextures(1, &m.tex);
+        glGenFramebuffers(1, &m.fbo);
+    }
+    glBindTexture(GL_TEXTURE_2D, m.tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, m.tw, m.th, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.tex, 0);
+    glViewport(0, 0, m.tw, m.th);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    Camera sc;
+    sc.centre = 0.5 * (lo + hi);
+    sc.px_per_m = want;
+    sc.width = m.tw;
+    sc.height = m.th;
+    const Rgba white = rgba(255, 255, 255);
+    // Coverage of each layer goes to its own channel; "over" blending of white accumulates the
+    // union of overlapping pieces in that channel.
+    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+    const PoseInstance identity{0.f, 0.f, 1.f, 0.f, white};
+    glUseProgram(poly_prog_);
+    set_view(poly_prog_, sc);
+    glBindVertexArray(poly_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, pose_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(identity), &identity, GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLES, m.first, m.count, 1);
+
+    std::vector<HullInstance> fill, stroke, dots;
+    std::vector<SegmentInstance> axis;
+    const auto& cs = shape.ctmat.circles;
+    for (const TupleIndex& t : shape.ctmat.tuples) {
+        if (t.i < 0 || t.j < 0 || static_cast<std::size_t>(std::max(t.i, t.j)) >= cs.size()) continue;
+        const Circle& a = cs[static_cast<std::size_t>(t.i)];
+        const Circle& b = cs[static_cast<std::size_t>(t.j)];
+        const HullInstance h{{static_cast<float>(a.c.x()), static_cast<float>(a.c.y()), static_cast<float>(a.r)},
+                             {static_cast<float>(b.c.x()), static_cast<float>(b.c.y()), static_cast<float>(b.r)},
+                             white, 0u};
+        fill.push_back(h);
+        stroke.push_back({{h.c1[0], h.c1[1], h.c1[2]}, {h.c2[0], h.c2[1], h.c2[2]}, 0u, white});
+        if (t.i != t.j)
+            axis.push_back({h.c1[0], h.c1[1], h.c2[0], h.c2[1], 1.5f, white});
+    }
+    const float dot = static_cast<float>(1.8 / want);
+    for (const Circle& c : cs) {
+        const float x = static_cast<float>(c.c.x()), y = static_cast<float>(c.c.y());
+        dots.push_back({{x, y, dot}, {x, y, dot}, white, 0u});
+    }
+    glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
+    draw_hulls(fill, sc, 0.0f);
+    glColorMask(GL_FALSE, GL_FALSE, GL_TRUE, GL_FALSE);
+    draw_hulls(stroke, sc, 1.2f);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    draw_segments(axis, sc);
+    draw_hulls(dots, sc, 0.0f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D, m.tex);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void SceneRenderer::draw_sprites(const Layers& L, const Camera& cam) {
+    if (poses_.empty()) return;
+    glUseProgram(sprite_prog_);
+    set_view(sprite_prog_, cam);
+    glUniform1i(glGetUniformLocation(sprite_prog_, "u_texture"), 0);
+    glUniform4f(glGetUniformLocation(sprite_prog_, "u_layers"), L.outlines ? 1.f : 0.f,
+                L.tuples ? 1.f : 0.f, L.tuples ? 1.f : 0.f, L.medial_axis ? 1.f : 0.f);
+    const auto set_color = [&](const char* name, Rgba c) {
+        glUniform4f(glGetUniformLocation(sprite_prog_, name), (c & 0xff) / 255.f,
+                    (c >> 8 & 0xff) / 255.f, (c >> 16 & 0xff) / 255.f, (c >> 24 & 0xff) / 255.f);
+    };
+    set_color("u_tuple_fill", palette::tuple_fill);
+    set_color("u_tuple_stroke", palette::tuple_stroke);
+    set_color("u_medial", palette::medial_axis);
+    const GLint box = glGetUniformLocation(sprite_prog_, "u_box");
+    glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(poly_vao_);
     stream(pose_vbo_, poses_);
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
         const int count = mesh_base_[m + 1] - mesh_base_[m];
-        if (count == 0 || meshes_[m].count == 0) continue;
-        glDrawArraysInstancedBaseInstance(GL_TRIANGLES, meshes_[m].first, meshes_[m].count, count,
-                                          static_cast<GLuint>(mesh_base_[m]));
+        const MeshRange& r = meshes_[m];
+        if (count == 0 || !r.tex) continue;
+        glUniform4f(box, static_cast<float>(r.lo.x()), static_cast<float>(r.lo.y()),
+                    static_cast<float>(r.hi.x()), static_cast<float>(r.hi.y()));
+        glBindTexture(GL_TEXTURE_2D, r.tex);
+        glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, 6, count, static_cast<GLuint>(mesh_base_[m]));
     }
 }
 
@@ -350,9 +468,13 @@ void SceneRenderer::render(const SceneView& scene, const Camera& cam) {
     update_obstacles(scene.obstacles);
     build_instances(scene, cam);
     upload_meshes();
+    for (std::size_t m = 0; m < meshes_.size(); ++m)
+        if (mesh_shape_[m] && mesh_base_[m + 1] > mesh_base_[m])
+            update_sprite(meshes_[m], *mesh_shape_[m], cam.px_per_m);
+    glViewport(0, 0, cam.width, cam.height);
     draw_segments(under_, cam);
     draw_polys(cam);
-    draw_hulls(tuples_, cam, 1.0f);
+    draw_sprites(scene.layers, cam);
     draw_hulls(rings_, cam, 1.5f);
     draw_ellipses(cam);
     draw_segments(over_, cam);

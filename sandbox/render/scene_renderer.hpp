@@ -31,7 +31,21 @@ public:
     struct SegmentInstance { float x0, y0, x1, y1, width; Rgba color; };
 
 private:
-    struct MeshRange { int first = 0; int count = 0; std::size_t outline_size = 0; Vec2 v0 = Vec2::Zero(); };
+    struct MeshRange {
+        int first = 0;
+        int count = 0;
+        std::size_t outline_size = 0;
+        Vec2 v0 = Vec2::Zero();
+        // Impostor texture of the shape (see shaders/sprite.vert), re-rendered when the zoom
+        // moves away from its resolution.
+        unsigned tex = 0, fbo = 0;
+        int tw = 0, th = 0;
+        Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
+        double texel_per_m = 0.0;
+    };
+    void update_sprite(MeshRange& m, const ShapeModel& shape, double px_per_m);
+    void release_sprites();
+    void draw_sprites(const Layers& layers, const Camera& camera);
     int mesh_for(const ShapeModel* shape);
     void upload_meshes();
     void build_instances(const SceneView& scene, const Camera& camera);
@@ -43,7 +57,10 @@ private:
     void draw_ellipses(const Camera& camera);
     void draw_segments(const std::vector<SegmentInstance>& segs, const Camera& camera);
 
-    unsigned poly_prog_ = 0, hull_prog_ = 0, ellipse_prog_ = 0, seg_prog_ = 0;
+    unsigned poly_prog_ = 0, hull_prog_ = 0, ellipse_prog_ = 0, seg_prog_ = 0, sprite_prog_ = 0;
+    unsigned trail_vao_ = 0, trail_vbo_ = 0, trail_pose_vbo_ = 0;
+    std::vector<float> trail_vertices_;
+    std::vector<const ShapeModel*> mesh_shape_;  // shape of each mesh in the current frame
     unsigned poly_vao_ = 0, mesh_vbo_ = 0, pose_vbo_ = 0;
     unsigned obst_vao_ = 0, obst_vbo_ = 0, obst_pose_vbo_ = 0;
     unsigned hull_vao_ = 0, hull_vbo_ = 0;

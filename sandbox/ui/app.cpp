@@ -166,6 +166,7 @@ FrameTiming App::frame(const std::vector<InputEvent>& events) {
     io.DeltaTime = 1.0f / 30.0f;
 
     ImGui::NewFrame();
+    editor_->set_pointer(mouse_);
     editor_->frame();
     ImGui::Render();
     const auto t1 = Clock::now();

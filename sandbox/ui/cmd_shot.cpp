@@ -7,6 +7,7 @@
 #include "geometry/input_error.hpp"
 #include "ui/app.hpp"
 #include "ui/frame_size.hpp"
+#include "render/scene_view.hpp"
 
 namespace {
 
@@ -16,7 +17,38 @@ struct ShotArgs {
     int repeat = 1;
     int threads = 1;
     bool no_panels = false;
+    std::string layers;
 };
+
+// "--layers outlines,tuples,..." replaces the default set of drawn layers.
+void apply_layers(const std::string& list, matrvo::render::Layers& L) {
+    if (list.empty()) return;
+    L = matrvo::render::Layers{};
+    L.outlines = L.tuples = L.medial_axis = L.discs = L.ellipses = L.goals = L.velocities =
+        L.trails = L.grid = false;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t end = std::min(list.find(',', start), list.size());
+        const std::string name = list.substr(start, end - start);
+        bool* flag = name == "outlines"      ? &L.outlines
+                     : name == "tuples"      ? &L.tuples
+                     : name == "medial_axis" ? &L.medial_axis
+                     : name == "discs"       ? &L.discs
+                     : name == "ellipses"    ? &L.ellipses
+                     : name == "goals"       ? &L.goals
+                     : name == "velocities"  ? &L.velocities
+                     : name == "trails"      ? &L.trails
+                     : name == "grid"        ? &L.grid
+                                             : nullptr;
+        if (!flag)
+            throw matrvo::InputError("", "--layers",
+                                     "unknown layer '" + name +
+                                         "' (outlines, tuples, medial_axis, discs, ellipses, "
+                                         "goals, velocities, trails, grid)");
+        *flag = true;
+        start = end + 1;
+    }
+}
 
 int run_shot(const ShotArgs& a) {
     using namespace matrvo;
@@ -34,6 +66,7 @@ int run_shot(const ShotArgs& a) {
     o.panels = !a.no_panels;
     o.threads = a.threads;
     ui::App app(o);
+    apply_layers(a.layers, app.editor().layers());
     for (int i = 0; i < a.steps; ++i) app.editor().step_once();
     app.frame();  // panels computed once with the final state, then drawn
     double scene = 0, total = 0;
@@ -64,6 +97,9 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
     sub->add_option("--repeat", args->repeat, "Render this many frames and report the mean time");
     sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_option("--layers", args->layers,
+                    "Comma-separated layers to draw (outlines, tuples, medial_axis, discs, "
+                    "ellipses, goals, velocities, trails, grid)");
     sub->add_flag("--no-panels", args->no_panels, "Scene only, without the editor panels");
     sub->callback([args] { matrvo::cli::exit_code() = run_shot(*args); });
 });

@@ -173,7 +173,10 @@ void Editor::shortcuts() {
 
 void Editor::scene_input() {
     const ImGuiIO& io = ImGui::GetIO();
-    const Vec2 mouse(io.MousePos.x, io.MousePos.y);
+    // Same pixel as ImGui's (floored) mouse position: use the precise one.
+    const Vec2 mouse = (std::floor(pointer_.x()) == io.MousePos.x && std::floor(pointer_.y()) == io.MousePos.y)
+                           ? pointer_
+                           : Vec2(io.MousePos.x, io.MousePos.y);
     const bool over_ui = io.WantCaptureMouse;
     if (!over_ui && io.MouseWheel != 0.0f) camera_.zoom_at(mouse, std::pow(1.15, io.MouseWheel));
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))

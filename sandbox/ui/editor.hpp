@@ -32,10 +32,14 @@ public:
     // the simulation advances if playing.
     void frame();
     void set_show_panels(bool show) { show_panels_ = show; }
+    // The pointer position at full precision (ImGui floors io.MousePos to whole pixels; scripted
+    // clicks at scene coordinates land exactly where they were asked to).
+    void set_pointer(const Vec2& screen) { pointer_ = screen; }
     void resize(int width, int height);
 
     // The scene as the renderer should draw it now.
     const render::SceneView& view();
+    render::Layers& layers() { return view_.layers; }
     const render::Camera& camera() const { return camera_; }
     render::Camera& camera() { return camera_; }
     // Frames every agent, goal and obstacle in the part of the screen not covered by panels.
@@ -84,6 +88,7 @@ private:
     int add_shape_ = 0;
     int selected_ = -1;
     bool dragging_ = false;
+    Vec2 pointer_ = Vec2(-1, -1);
     Vec2 drag_offset_ = Vec2::Zero();
     bool playing_ = false;
     int speed_ = 1;  // simulation steps per frame

@@ -92,6 +92,24 @@ void Editor::panel_scenario() {
     for (std::size_t i = 0; i < s.obstacles.size() && i < 8; ++i)
         ImGui::BulletText("%zu: %zu vertices", i, s.obstacles[i].vertices.size());
     ImGui::Separator();
+    ImGui::Text("Layers");
+    render::Layers& L = view_.layers;
+    ImGui::Checkbox("outlines", &L.outlines);
+    ImGui::SameLine();
+    ImGui::Checkbox("tuples", &L.tuples);
+    ImGui::SameLine();
+    ImGui::Checkbox("medial axis", &L.medial_axis);
+    ImGui::Checkbox("discs", &L.discs);
+    ImGui::SameLine();
+    ImGui::Checkbox("ellipses", &L.ellipses);
+    ImGui::SameLine();
+    ImGui::Checkbox("goals", &L.goals);
+    ImGui::Checkbox("velocities", &L.velocities);
+    ImGui::SameLine();
+    ImGui::Checkbox("trails", &L.trails);
+    ImGui::SameLine();
+    ImGui::Checkbox("grid", &L.grid);
+    ImGui::Separator();
     ImGui::TextWrapped("%s", status_.c_str());
     ImGui::End();
 }
@@ -128,6 +146,7 @@ void Editor::panel_run() {
     ImGui::SetNextWindowSize(ImVec2(w, 0.62f * static_cast<float>(camera_.height)), ImGuiCond_Always);
     ImGui::Begin("Run", nullptr, kPanel);
     note_panel("Run");
+    ImGui::PushItemWidth(-135);
     const Scenario& s = doc_->scenario();
 
     // Method and parameters: each change is an undoable edit of the scenario.
@@ -199,24 +218,8 @@ void Editor::panel_run() {
         }
         ImGui::EndTable();
     }
+    ImGui::PopItemWidth();
 
-    ImGui::Separator();
-    render::Layers& L = view_.layers;
-    ImGui::Checkbox("outlines", &L.outlines);
-    ImGui::SameLine();
-    ImGui::Checkbox("tuples", &L.tuples);
-    ImGui::SameLine();
-    ImGui::Checkbox("medial axis", &L.medial_axis);
-    ImGui::Checkbox("discs", &L.discs);
-    ImGui::SameLine();
-    ImGui::Checkbox("ellipses", &L.ellipses);
-    ImGui::SameLine();
-    ImGui::Checkbox("goals", &L.goals);
-    ImGui::Checkbox("velocities", &L.velocities);
-    ImGui::SameLine();
-    ImGui::Checkbox("trails", &L.trails);
-    ImGui::SameLine();
-    ImGui::Checkbox("grid", &L.grid);
     ImGui::End();
 }
 

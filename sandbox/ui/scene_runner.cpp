@@ -106,11 +106,13 @@ void SceneRunner::step() {
     ++stats_.steps;
     stats_.mean_step_ms = total_ms_ / stats_.steps;
     stats_.time = sim_->time();
-    for (std::size_t k = 0; k < ids_.size(); ++k) {
-        auto& t = trails_[k];
-        if (static_cast<int>(t.size()) >= trail_len_) t.erase(t.begin());
-        t.push_back(sim_->position(ids_[k]));
-    }
+    // Trail samples every kTrailEvery steps, the last trail_len_ of them.
+    if (stats_.steps % kTrailEvery == 0)
+        for (std::size_t k = 0; k < ids_.size(); ++k) {
+            auto& t = trails_[k];
+            if (static_cast<int>(t.size()) >= trail_len_) t.erase(t.begin());
+            t.push_back(sim_->position(ids_[k]));
+        }
     audit();
 }
 
@@ -223,7 +225,12 @@ void SceneRunner::fill_view(render::SceneView& v, int selected) const {
         a.color = kinds[static_cast<std::size_t>(agent_cache_[k]) % std::size(kinds)];
         a.highlight = highlight_[k];
         a.selected = static_cast<int>(k) == selected;
-        v.trail_points.insert(v.trail_points.end(), trails_[k].begin(), trails_[k].end());
+        // Trails of every agent in small scenes; in large ones only the selected agent's, since
+        // each segment is a primitive and llvmpipe's cost is per primitive.
+        if (n <= kTrailsForAll || static_cast<int>(k) == selected) {
+            v.trail_points.insert(v.trail_points.end(), trails_[k].begin(), trails_[k].end());
+            v.trail_points.push_back(pos_[k]);
+        }
         v.trail_offsets.push_back(static_cast<int>(v.trail_points.size()));
     }
 }

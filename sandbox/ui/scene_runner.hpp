@@ -86,7 +86,9 @@ private:
     std::vector<render::Highlight> highlight_;
     std::set<std::pair<int, int>> collided_pairs_;
     std::vector<std::vector<Vec2>> trails_;
-    int trail_len_ = 40;
+    int trail_len_ = 24;
+    static constexpr int kTrailEvery = 4;
+    static constexpr std::size_t kTrailsForAll = 300;
 };
 
 }  // namespace matrvo::ui
