@@ -162,6 +162,25 @@ void check_shape_json(const json& s) {
     EXPECT_GE(s.at("build_ms").get<double>(), 0.0);
 }
 
+// The containment check above is only as good as hull_excess: known answers for a stadium
+// (discs of radius 1 at x = -1 and x = 1) and for a cone-like hull of unequal discs.
+TEST(CmdCtmatCheck, HullExcessKnownAnswers) {
+    const Disc a{{-1, 0}, 1}, b{{1, 0}, 1};
+    EXPECT_NEAR(hull_excess(a, b, {0, 0}), -1.0, 1e-9);
+    EXPECT_NEAR(hull_excess(a, b, {0, 1}), 0.0, 1e-9);
+    EXPECT_NEAR(hull_excess(a, b, {0.5, 2}), 1.0, 1e-9);
+    EXPECT_NEAR(hull_excess(a, b, {3, 0}), 1.0, 1e-9);
+    EXPECT_NEAR(hull_excess(a, b, {-1, -1.5}), 0.5, 1e-9);
+    // Big disc r = 2 at the origin, small r = 1 at (4, 0): the tangent line touches the big
+    // disc at angle acos(1/4); a point just outside that line between the discs is outside.
+    const Disc big{{0, 0}, 2}, small{{4, 0}, 1};
+    const double ca = 0.25, sa = std::sqrt(1 - ca * ca);
+    const Vec t1 = {2 * ca, 2 * sa}, t2 = {4 + ca, sa};  // tangent points
+    const Vec mid = {0.5 * (t1[0] + t2[0]), 0.5 * (t1[1] + t2[1])};
+    EXPECT_NEAR(hull_excess(big, small, mid), 0.0, 1e-9);
+    EXPECT_NEAR(hull_excess(big, small, {mid[0] + 0.01 * ca, mid[1] + 0.01 * sa}), 0.01, 1e-9);
+}
+
 TEST(CmdCtmat, JsonForEveryShippedShapeContainsTheOutline) {
     std::string args = "--json";
     for (const auto& n : shipped_names()) args += " '" + shape(n) + "'";
