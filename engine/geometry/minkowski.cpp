@@ -26,9 +26,10 @@ void edge_angles(const Vec2& ref, int count, NormalAt normal_at, double* out) {
     }
 }
 
-// Merge of the normal sequences of B and -A. Both have at least two circles. Writes at most
-// nb + na circles; returns the count, or -1 if cap is too small.
-int merge(const CircleHullView& b, const CircleHullView& a, Circle* oc, Vec2* on, int cap) {
+// Merge of the normal sequences of B and -A. Both have at least two circles. Appends at most
+// nb + na circles to `out` (cleared); returns false if its capacity is too small.
+template <typename Out>
+bool merge(const CircleHullView& b, const CircleHullView& a, Out& out) {
     const int nb = b.size, na = a.size;
     // Reference direction: the incoming normal of B's circle 0, so B's edges run from angle
     // (0, 4] with the last edge exactly at 4 (back to the reference).
@@ -51,32 +52,31 @@ int merge(const CircleHullView& b, const CircleHullView& a, Circle* oc, Vec2* on
     }
     constexpr int kMax = 2 * kCircleHullCapacity;
     std::array<double, kMax> ab, aa;  // uninitialised: only [0, nb) and [0, na) are used
-    if (nb > kMax || na > kMax) return -1;
+    if (nb > kMax || na > kMax) return false;
     edge_angles(ref, nb, [&](int t) { return b.normal[t]; }, ab.data());
     ab[nb - 1] = 4.0;
     edge_angles(ref, na, [&](int t) { return Vec2(-a.normal[(i0 + t) % na]); }, aa.data());
-    int jb = 0, ia = 0, n = 0;
+    int jb = 0, ia = 0;
     while (jb < nb || ia < na) {
         const double tb = jb < nb ? ab[jb] : std::numeric_limits<double>::infinity();
         const double ta = ia < na ? aa[ia] : std::numeric_limits<double>::infinity();
-        if (n == cap) return -1;
+        if (out.size() == Out::kCapacity) return false;
         const Circle& cb = b.circle[jb % nb];
         const Circle& ca = a.circle[(i0 + ia) % na];
-        oc[n] = Circle{cb.c - ca.c, cb.r + ca.r};
+        const Circle c{cb.c - ca.c, cb.r + ca.r};
         if (tb <= ta + kTie && ta <= tb + kTie) {
-            on[n] = b.normal[jb % nb];
+            out.push(c, b.normal[jb % nb]);
             ++jb;
             ++ia;
         } else if (tb < ta) {
-            on[n] = b.normal[jb % nb];
+            out.push(c, b.normal[jb % nb]);
             ++jb;
         } else {
-            on[n] = -a.normal[(i0 + ia) % na];
+            out.push(c, Vec2(-a.normal[(i0 + ia) % na]));
             ++ia;
         }
-        ++n;
     }
-    return n;
+    return true;
 }
 
 // One of the two is a single circle: the sum is the other translated and inflated.
@@ -100,11 +100,10 @@ bool difference(const CircleHullView& b, const CircleHullView& a, Out& out) {
     out.clear();
     if (b.size == 0 || a.size == 0) return false;
     if (b.size == 1 || a.size == 1) return shifted(b, a, out);
-    std::array<Circle, Out::kCapacity> oc;
-    std::array<Vec2, Out::kCapacity> on;
-    const int n = merge(b, a, oc.data(), on.data(), Out::kCapacity);
-    if (n < 0) return false;
-    for (int k = 0; k < n; ++k) out.push(oc[k], on[k]);
+    if (!merge(b, a, out)) {
+        out.clear();
+        return false;
+    }
     return true;
 }
 

@@ -8,6 +8,7 @@
 namespace matrvo {
 
 // General merge, O(|A| + |B|). Returns false if the result would exceed the capacity of `out`.
+// `out` must not be the hull that `b` or `a` views.
 bool minkowski_difference(const CircleHullView& b, const CircleHullView& a, CircleHull& out);
 
 // Hot path for two tuples (at most four circles): B = hull(b0, b1), A = hull(a0, a1).
