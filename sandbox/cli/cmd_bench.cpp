@@ -5,6 +5,7 @@
 // affects them alike; the first step (buffers growing) is not timed.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -86,8 +87,16 @@ struct Row {
     std::string scene;
     matrvo::Method method;
     int agents, threads, steps;
-    double ms_per_step, us_per_agent_step, neighbours, lines, infeasible;
+    double ms_per_step, us_per_agent_step, cpu_ms_per_step, neighbours, lines, infeasible;
 };
+
+// CPU time of the whole process (all threads): on a shared, loaded machine wall time includes
+// waiting for a core; with one thread CPU time is the cost of the step itself.
+double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 using Generator = std::vector<matrvo::AgentDef> (*)(std::span<const matrvo::ShapePtr>, int);
 
@@ -113,13 +122,16 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
         sim->step(a.dt);  // warm-up: scratch buffers grow, tables are built
         sims.push_back(std::move(sim));
     }
-    std::vector<double> seconds(methods.size(), 0.0), neigh(methods.size(), 0.0),
+    std::vector<double> seconds(methods.size(), 0.0), cpu(methods.size(), 0.0),
+        neigh(methods.size(), 0.0),
         lines(methods.size(), 0.0), infeasible(methods.size(), 0.0);
     for (int s = 0; s < a.steps; ++s) {
         for (std::size_t k = 0; k < methods.size(); ++k) {
+            const double c0 = process_cpu_seconds();
             const auto t0 = std::chrono::steady_clock::now();
             sims[k]->step(a.dt);
             const auto t1 = std::chrono::steady_clock::now();
+            cpu[k] += process_cpu_seconds() - c0;
             seconds[k] += std::chrono::duration<double>(t1 - t0).count();
             const auto& st = sims[k]->stats();
             neigh[k] += static_cast<double>(st.neighbour_pairs);
@@ -131,7 +143,8 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
     const double agent_steps = static_cast<double>(n) * a.steps;
     for (std::size_t k = 0; k < methods.size(); ++k) {
         rows.push_back(Row{scene, methods[k], n, threads, a.steps, 1e3 * seconds[k] / a.steps,
-                           1e6 * seconds[k] / agent_steps, neigh[k] / agent_steps,
+                           1e6 * seconds[k] / agent_steps, 1e3 * cpu[k] / a.steps,
+                           neigh[k] / agent_steps,
                            lines[k] / agent_steps, infeasible[k] / agent_steps});
     }
     return rows;
@@ -172,10 +185,10 @@ int bench(const BenchArgs& a) {
                 if (!a.json) {
                     for (const Row& x : r)
                         std::printf("%-8s %-7s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
-                                    "  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
+                                    "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
                                     x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
                                     x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
-                                    x.neighbours, x.lines, x.infeasible);
+                                    x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible);
                     std::fflush(stdout);
                 }
             }
@@ -190,6 +203,7 @@ int bench(const BenchArgs& a) {
                                    {"steps", x.steps},
                                    {"ms_per_step", x.ms_per_step},
                                    {"us_per_agent_step", x.us_per_agent_step},
+                                   {"cpu_ms_per_step", x.cpu_ms_per_step},
                                    {"neighbours_per_agent", x.neighbours},
                                    {"lines_per_agent", x.lines},
                                    {"infeasible_ratio", x.infeasible}});
