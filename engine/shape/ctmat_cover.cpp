@@ -376,10 +376,9 @@ namespace {
 // A single tuple's best shape does not depend on which medial circles it came from, but the
 // per-circle search cannot walk a corner circle across the shape. So a second start is tried:
 // two circles on the principal axis of the points, as wide as the shape, near its two ends.
-void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
-                    std::vector<Circle>& circles, const std::vector<CoverEdge>& edges) {
+// Returns the optimised pair (also the new reference circles for the energy term).
+std::vector<Circle> axis_tuple(const CoverProblem& problem) {
     const std::vector<Vec2>& pts = problem.points;
-    if (pts.size() < 3) return;
     Vec2 mean = Vec2::Zero();
     for (const Vec2& p : pts) mean += p;
     mean /= static_cast<double>(pts.size());
@@ -397,18 +396,25 @@ void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
         w = std::max(w, std::abs(cross(u, p - mean)));
     }
     const double a = std::min(lo + w, 0.5 * (lo + hi)), b = std::max(hi - w, 0.5 * (lo + hi));
-    std::vector<Circle> start = original;
-    std::vector<Circle> start_orig = original;
-    start[edges[0][0]] = Circle{mean + a * u, w};
-    start[edges[0][1]] = Circle{mean + b * u, w};
-    start_orig[edges[0][0]] = start[edges[0][0]];
-    start_orig[edges[0][1]] = start[edges[0][1]];
-    optimise_cover(problem, start_orig, start, edges, 3);
+    std::vector<Circle> start = {Circle{mean + a * u, w}, Circle{mean + b * u, w}};
+    const std::vector<Circle> ref = start;
+    optimise_cover(problem, ref, start, {{0, 1}}, 3);
+    return start;
+}
+
+// Replaces the capped result by the principal-axis tuple when that one is smaller (one tuple of
+// smaller area beats any capped result).
+void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
+                    std::vector<Circle>& circles, std::vector<CoverEdge>& edges) {
+    if (problem.points.size() < 3) return;
+    std::vector<Circle> axis = axis_tuple(problem);
+    const std::vector<CoverEdge> axis_edges = {{0, 1}};
     std::vector<Circle> current = circles;
     optimise_cover(problem, original, current, edges, 3);
-    if (tuples_union_area(tuples_of(start, edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
-        circles = start;
-        original = start_orig;
+    if (tuples_union_area(tuples_of(axis, axis_edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
+        original = axis;
+        circles = std::move(axis);
+        edges = axis_edges;
     }
 }
 
@@ -456,7 +462,7 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
         edges = std::move(best_edges);
         erase_circle(circles, original, edges, best_drop);
     }
-    if (edges.size() == 1 && edges[0][0] != edges[0][1]) try_axis_tuple(problem, original, circles, edges);
+    try_axis_tuple(problem, original, circles, edges);
 }
 
 }  // namespace matrvo
