@@ -3,7 +3,8 @@
 // velocity inside the max-speed disc that satisfies all half-planes and is closest to the
 // preferred velocity; when no velocity satisfies them, minimise the largest penetration of the
 // agent lines while keeping the obstacle lines [0, num_obstacle_lines) hard (the "3D" program).
-// Incremental randomised-order-free algorithm: expected O(n) for the 2D part.
+// Incremental algorithm in input order, as ORCA: each violated line costs one pass over the earlier
+// lines, so O(n^2) in the worst case and close to linear for typical constraint sets.
 #include <cstddef>
 #include <span>
 #include <vector>

@@ -54,7 +54,7 @@ bool cone_legs(const CircleHullView& m, Legs& legs) {
     const double tol = 1e-12 * scale;
     const Vec2 nl = perp(legs.left_dir), nr = -perp(legs.right_dir);
     if (m.support(nl) > tol || m.support(nr) > tol) return false;
-    return cross(legs.right_dir, legs.left_dir) > 0.0 || m.size == 0;
+    return cross(legs.right_dir, legs.left_dir) > 0.0;
 }
 
 struct Best {
