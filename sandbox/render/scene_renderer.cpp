@@ -133,20 +133,40 @@ void SceneRenderer::release_sprites() {
 void SceneRenderer::invalidate_meshes() {
     release_sprites();
     mesh_index_.clear();
+    frame_index_.clear();
     meshes_.clear();
     mesh_vertices_.clear();
     meshes_dirty_ = true;
 }
 
+namespace {
+
+// FNV-1a over the bytes of the shape's geometry.
+std::uint64_t content_key(const ShapeModel& s) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](const void* p, std::size_t n) {
+        const auto* b = static_cast<const unsigned char*>(p);
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    for (const Vec2& v : s.outline) mix(v.data(), 2 * sizeof(double));
+    for (const Circle& c : s.ctmat.circles) {
+        mix(c.c.data(), 2 * sizeof(double));
+        mix(&c.r, sizeof(double));
+    }
+    for (const TupleIndex& t : s.ctmat.tuples) mix(&t, sizeof(t));
+    const std::size_t n = s.outline.size();
+    mix(&n, sizeof(n));
+    return h;
+}
+
+}  // namespace
+
 int SceneRenderer::mesh_for(const ShapeModel* shape) {
-    auto it = mesh_index_.find(shape);
-    if (it != mesh_index_.end()) {
-        const MeshRange& m = meshes_[static_cast<std::size_t>(it->second)];
-        // A different model at a recycled address: rebuild everything (rare, and cheap).
-        if (m.outline_size == shape->outline.size() &&
-            (shape->outline.empty() || m.v0 == shape->outline.front()))
-            return it->second;
-        invalidate_meshes();
+    if (const auto f = frame_index_.find(shape); f != frame_index_.end()) return f->second;
+    const std::uint64_t key = content_key(*shape);
+    if (const auto it = mesh_index_.find(key); it != mesh_index_.end()) {
+        frame_index_[shape] = it->second;
+        return it->second;
     }
     MeshRange m;
     m.first = static_cast<int>(mesh_vertices_.size() / 2);
@@ -161,7 +181,8 @@ int SceneRenderer::mesh_for(const ShapeModel* shape) {
     meshes_.push_back(m);
     meshes_dirty_ = true;
     const int id = static_cast<int>(meshes_.size()) - 1;
-    mesh_index_[shape] = id;
+    mesh_index_[key] = id;
+    frame_index_[shape] = id;
     return id;
 }
 
@@ -231,6 +252,7 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
     }
 
     // Group agents by mesh (counting sort) so that each shape is one instanced draw.
+    frame_index_.clear();
     agent_mesh_.resize(n);
     for (std::size_t k = 0; k < n; ++k)
         agent_mesh_[k] = scene.agents[k].shape ? mesh_for(scene.agents[k].shape) : -1;

@@ -67,7 +67,10 @@ private:
     unsigned ellipse_vao_ = 0, ellipse_vbo_ = 0;
     unsigned seg_vao_ = 0, seg_vbo_ = 0;
 
-    std::unordered_map<const ShapeModel*, int> mesh_index_;
+    // Meshes are keyed by shape content (outline, circles, tuples), not by address: the editor
+    // re-creates ShapeModels on every edit, and a freed address may be reused by another shape.
+    std::unordered_map<std::uint64_t, int> mesh_index_;
+    std::unordered_map<const ShapeModel*, int> frame_index_;  // this frame's address -> mesh
     std::vector<MeshRange> meshes_;
     std::vector<float> mesh_vertices_;  // all shapes' triangles, local frame
     bool meshes_dirty_ = false;

@@ -236,6 +236,7 @@ int App::play(const Session& session, std::ostream& log) {
                     if (s.target.space != Target::Space::none) frame({ev(InputKind::mouse_move, p)});
                     frame({ev(s.kind == K::press ? InputKind::mouse_down : InputKind::mouse_up, p,
                               s.button)});
+                    frame();  // settle (see click)
                     break;
                 }
                 case K::click: {
@@ -244,6 +245,9 @@ int App::play(const Session& session, std::ostream& log) {
                     frame({ev(InputKind::mouse_move, p)});
                     frame({ev(InputKind::mouse_down, p, s.button)});
                     frame({ev(InputKind::mouse_up, p, s.button)});
+                    // A popup opened by this click is placed on its second frame: settle, so
+                    // that the next step finds its widgets where they are drawn.
+                    frame();
                     break;
                 }
                 case K::drag: {
