@@ -27,7 +27,7 @@ void ctmat_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t 
 
 void ctmat_obstacle_lines(const ConstraintFrame& f, std::uint32_t a, const ObstacleEdge& e,
                           std::vector<HalfPlane>& out) {
-    const double vmax = std::max(f.max_speed[a], f.vel[a].norm());
+    const double vmax = f.speed_bound[a];
     const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
     for (std::uint32_t i = a0; i < a1; ++i) {
         if (a1 - a0 > 1 && !can_meet(f.tbound[i], e.bound, vmax, f.tau_obstacle)) continue;

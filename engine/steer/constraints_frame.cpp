@@ -31,7 +31,7 @@ ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_v
 }
 
 double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
-    return std::max(f.max_speed[a], f.vel[a].norm()) + std::max(f.max_speed[b], f.vel[b].norm());
+    return f.speed_bound[a] + f.speed_bound[b];
 }
 
 }  // namespace matrvo

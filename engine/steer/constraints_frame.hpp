@@ -42,6 +42,7 @@ struct ConstraintFrame {
     std::span<const double> heading;
     std::span<const double> cs, sn;          // cos / sin of heading
     std::span<const double> max_speed;
+    std::span<const double> speed_bound;     // max(max_speed, |vel|): bound over the horizon
     std::span<const double> responsibility;
     std::span<const Circle> bound;           // world-frame ShapeKind::bound
     std::span<const std::uint32_t> kind;     // index into kinds

@@ -8,7 +8,7 @@ namespace matrvo {
 namespace {
 // Enough cells to keep a few items per cell, few enough that a sparse scene does not allocate a
 // huge empty grid.
-constexpr double kItemsPerCell = 2.0;
+constexpr double kItemsPerCell = 1.0;  // measured best of 1, 2, 4 (bench_kernels BM_NeighbourGrid)
 constexpr std::size_t kMaxCellsPerItem = 4;
 }  // namespace
 

@@ -116,7 +116,8 @@ struct Simulation::Impl {
     // Dense per-step arrays (index = dense agent index).
     std::vector<std::uint32_t> dense_slot;
     std::vector<Vec2> d_pos, d_vel, d_pref, d_new_vel;
-    std::vector<double> d_heading, d_cs, d_sn, d_max_speed, d_resp, d_new_heading, d_bound_r;
+    std::vector<double> d_heading, d_cs, d_sn, d_max_speed, d_speed_bound, d_resp, d_new_heading,
+        d_bound_r;
     std::vector<Vec2> d_bound_c;
     std::vector<Circle> d_bound;
     std::vector<std::uint32_t> d_kind, d_tuple_begin;
@@ -222,6 +223,7 @@ struct Simulation::Impl {
         d_cs.resize(n);
         d_sn.resize(n);
         d_max_speed.resize(n);
+        d_speed_bound.resize(n);
         d_resp.resize(n);
         d_new_heading.resize(n);
         d_bound.resize(n);
@@ -250,6 +252,7 @@ struct Simulation::Impl {
             d_cs[i] = cs;
             d_sn[i] = sn;
             d_max_speed[i] = s.def.max_speed;
+            d_speed_bound[i] = std::max(s.def.max_speed, s.vel.norm());
             d_resp[i] = s.def.responsibility;
             d_kind[i] = s.kind;
             s.pref = preferred(s, dt);
@@ -280,6 +283,7 @@ struct Simulation::Impl {
         f.cs = d_cs;
         f.sn = d_sn;
         f.max_speed = d_max_speed;
+        f.speed_bound = d_speed_bound;
         f.responsibility = d_resp;
         f.bound = d_bound;
         f.kind = d_kind;
@@ -300,7 +304,7 @@ struct Simulation::Impl {
     // Returns the number of obstacle lines.
     std::size_t build_lines(const ConstraintFrame& f, std::uint32_t a, WorkerScratch& w) {
         w.lines.clear();
-        const double vmax_a = std::max(d_max_speed[a], d_vel[a].norm());
+        const double vmax_a = d_speed_bound[a];
         for (const ObstacleEdge& e : edges) {
             if (!can_meet(d_bound[a], e.bound, vmax_a, params.tau_obstacle)) continue;
             switch (params.method) {
