@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "geometry/input_error.hpp"
 #include "geometry/polygon.hpp"
@@ -155,6 +156,38 @@ TEST(ShapeFile, RejectsBadMassAndDensity) {
     j.erase("mass");
     j["density"] = -3.5;
     expect_error(j, "/density", "positive");
+}
+
+// Random outlines on a coarse grid (many self-intersect, repeat points or are collinear): the
+// parser either accepts a simple counter-clockwise polygon with the same vertex set or throws
+// InputError, never anything else; and it accepts exactly the simple ones.
+TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
+    std::mt19937 rng(17);
+    std::uniform_int_distribution<int> g(0, 5), nv(3, 8);
+    int accepted = 0, rejected = 0;
+    for (int k = 0; k < 3000; ++k) {
+        json vs = json::array();
+        Polygon p;
+        const int n = nv(rng);
+        for (int i = 0; i < n; ++i) {
+            p.emplace_back(0.1 * g(rng), 0.1 * g(rng));
+            vs.push_back({p.back().x(), p.back().y()});
+        }
+        bool ok = false;
+        try {
+            const ShapeDef d = parse_shape(with_vertices(vs), "r.json");
+            ok = true;
+            ASSERT_EQ(d.vertices.size(), p.size());
+            ASSERT_GT(signed_area(d.vertices), 0.0);
+            ASSERT_NEAR(area(d.vertices), area(p), 1e-12);
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), "r.json");
+        }
+        ASSERT_EQ(ok, is_simple(p) && area(p) > 1e-6) << vs.dump();
+        (ok ? accepted : rejected)++;
+    }
+    EXPECT_GT(accepted, 100);
+    EXPECT_GT(rejected, 100);
 }
 
 // File-level errors name the file.
