@@ -36,6 +36,9 @@ matrvo::LoadedScenario load(const RunArgs& a) {
     return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
 }
 
+// --frames DIR [--every K] [--size WxH]: PNG frames (front end; defined at the end of this file).
+void frames_step(const matrvo::World& world, int tick);
+
 int run(const RunArgs& a) {
     const matrvo::LoadedScenario sc = load(a);
     matrvo::Method method = sc.scenario.method;
@@ -53,11 +56,13 @@ int run(const RunArgs& a) {
 
     matrvo::World world(sc, matrvo::WorldOptions{method, a.threads});
     if (rec) rec->record(world);
+    frames_step(world, 0);
     {
         matrvo::cli::Progress bar(std::string(matrvo::method_name(method)));
         for (int t = 0; t < steps; ++t) {
             world.step();
             if (rec) rec->record(world);
+            frames_step(world, t + 1);
             bar.update(t + 1, steps);
             if (world.agents_at_goal() == world.agent_count()) break;  // everyone has arrived
         }
@@ -121,6 +126,76 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--record", args->record, "Write every agent's pose per tick (CSV)");
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = run(*args); });
+});
+
+}  // namespace
+
+// ---- PNG frames of the run (front end: sandbox/render/frame_writer.hpp) ----------------------
+// Kept in one block so that the run command above stays about the world. matrvo_frontend, when it
+// is built, adds GL_GLEXT_PROTOTYPES to everything that links it; without it the options are
+// refused with a clear message.
+#ifdef GL_GLEXT_PROTOTYPES
+#include "render/frame_writer.hpp"
+#include "ui/frame_size.hpp"
+#endif
+
+namespace {
+
+struct FrameArgs {
+    std::string dir;
+    int every = 1;
+    std::string size = "1280x720";
+#ifdef GL_GLEXT_PROTOTYPES
+    std::unique_ptr<matrvo::render::FrameWriter> writer;
+    matrvo::render::SceneView view;
+#endif
+};
+
+FrameArgs& frame_args() {
+    static FrameArgs f;
+    return f;
+}
+
+void frames_step(const matrvo::World& world, int tick) {
+    FrameArgs& f = frame_args();
+    if (f.dir.empty()) return;
+#ifdef GL_GLEXT_PROTOTYPES
+    if (!f.writer) {
+        const auto [w, h] = matrvo::ui::parse_frame_size(f.size);
+        f.writer = std::make_unique<matrvo::render::FrameWriter>(f.dir, f.every, w, h);
+    }
+    if (!f.writer->due(tick)) return;
+    auto& v = f.view;
+    v.agents.resize(world.agent_count());
+    for (std::size_t i = 0; i < world.agent_count(); ++i) {
+        auto& a = v.agents[i];
+        a.shape = &world.shape(i);
+        a.position = world.pose(i).position;
+        a.heading = world.pose(i).angle;
+        a.velocity = world.velocity(i);
+        a.has_goal = world.goal(i).has_value();
+        a.goal = world.goal(i).value_or(matrvo::Vec2::Zero());
+        a.highlight = matrvo::render::Highlight::none;
+    }
+    for (const auto& [i, j] : world.colliding_pairs())
+        v.agents[static_cast<std::size_t>(i)].highlight = v.agents[static_cast<std::size_t>(j)].highlight =
+            matrvo::render::Highlight::exact_contact;
+    v.obstacles.clear();
+    for (const auto& o : world.scenario().obstacles) v.obstacles.push_back(o.vertices);
+    v.layers.trails = false;
+    f.writer->write(tick, v);
+#else
+    (void)world;
+    (void)tick;
+    throw matrvo::InputError("", "--frames", "this build has no front end (MATRVO_BUILD_FRONTEND=OFF)");
+#endif
+}
+
+matrvo::cli::Register frames_reg([](CLI::App& app) {
+    CLI::App* run = app.get_subcommand("run");  // registered above, in this file
+    run->add_option("--frames", frame_args().dir, "Write PNG frames of the run into this directory");
+    run->add_option("--every", frame_args().every, "With --frames: one frame every K ticks (default 1)");
+    run->add_option("--size", frame_args().size, "With --frames: frame size WxH (default 1280x720)");
 });
 
 }  // namespace
