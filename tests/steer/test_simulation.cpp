@@ -162,3 +162,79 @@ TEST(SimulationNeighbours, NearestFirstAndCapped) {
 
 }  // namespace
 }  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// Largest lateral deviation from the start line of each of two pedestrians passing head-on.
+std::pair<double, double> lateral_deviation(double w_a, double w_b) {
+    SimParams p;
+    p.method = Method::orca;
+    p.sidestep = false;
+    Simulation sim(p);
+    AgentDef a = pedestrian_at(Vec2(-6, 0.1), Vec2(6, 0.1));
+    AgentDef b = pedestrian_at(Vec2(6, -0.1), Vec2(-6, -0.1));
+    a.responsibility = w_a;
+    b.responsibility = w_b;
+    const AgentId ia = sim.add_agent(a), ib = sim.add_agent(b);
+    double da = 0, db = 0;
+    for (int i = 0; i < 200; ++i) {
+        sim.step(0.05);
+        da = std::max(da, std::abs(sim.position(ia).y() - 0.1));
+        db = std::max(db, std::abs(sim.position(ib).y() + 0.1));
+    }
+    EXPECT_TRUE(sim.reached_goal(ia));
+    EXPECT_TRUE(sim.reached_goal(ib));
+    return {da, db};
+}
+
+TEST(SimulationResponsibility, TheLighterWeightYieldsLess) {
+    const auto [eq_a, eq_b] = lateral_deviation(0.5, 0.5);
+    EXPECT_NEAR(eq_a, eq_b, 1e-9);  // equal weights: the mirror-symmetric ORCA split
+    const auto [a, b] = lateral_deviation(0.1, 0.9);
+    EXPECT_GT(b, 2.0 * a) << "a " << a << " b " << b;
+    EXPECT_GT(a + b, 0.2);  // they did have to avoid each other
+}
+
+class ObstacleAvoidance : public ::testing::TestWithParam<Method> {};
+
+TEST_P(ObstacleAvoidance, ExactOutlineNeverEntersConvexOrNonConvexObstacles) {
+    SimParams p;
+    p.method = GetParam();
+    Simulation sim(p);
+    // A wall across the straight path and a non-convex L beside the route.
+    const Polygon wall{Vec2(4, -3), Vec2(5, -3), Vec2(5, 1.5), Vec2(4, 1.5)};
+    const Polygon ell{Vec2(9, 1), Vec2(13, 1), Vec2(13, 2), Vec2(10, 2), Vec2(10, 5), Vec2(9, 5)};
+    sim.add_obstacle(wall);
+    sim.add_obstacle(ell);
+    std::vector<AgentId> ids;
+    const char* names[] = {"pedestrian", "l_robot", "wheelchair"};
+    for (int i = 0; i < 3; ++i) {
+        AgentDef d;
+        d.shape = test::shape(names[i]);
+        d.position = Vec2(-2, -1.0 + 1.6 * i);
+        d.goal = Vec2(16, -1.0 + 1.6 * i);
+        ids.push_back(sim.add_agent(d));
+    }
+    for (int s = 0; s < 1500; ++s) {
+        sim.step(0.05);
+        for (const AgentId id : ids) {
+            const Polygon o = test::world_outline(sim, id);
+            ASSERT_FALSE(polygons_intersect(o, wall)) << "step " << s;
+            ASSERT_FALSE(polygons_intersect(o, ell)) << "step " << s;
+        }
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            for (std::size_t j = i + 1; j < ids.size(); ++j)
+                ASSERT_FALSE(test::outlines_overlap(sim, ids[i], ids[j])) << "step " << s;
+    }
+    int reached = 0;
+    for (const AgentId id : ids) reached += sim.reached_goal(id) ? 1 : 0;
+    EXPECT_GE(reached, 1);  // local planners may stay behind the wall; at least the free lane
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance,
+                         ::testing::Values(Method::orca, Method::ervo, Method::matrvo),
+                         [](const auto& info) { return std::string(method_name(info.param)); });
+
+}  // namespace
+}  // namespace matrvo
