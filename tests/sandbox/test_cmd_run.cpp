@@ -1,0 +1,113 @@
+// `sandbox run`: JSON summary, recorded trajectory, bad input, and never overwriting the scenario.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(MATRVO_ASSETS_DIR) / "scenarios";
+
+struct Result {
+    int code = -1;
+    std::string out;
+};
+
+// Runs the sandbox with `args`; stdout is captured, stderr goes to `err_file` (if given).
+Result sandbox(const std::string& args, const fs::path& err_file = {}) {
+    std::string cmd = std::string("\"") + MATRVO_SANDBOX_EXE + "\" " + args;
+    cmd += err_file.empty() ? " 2>/dev/null" : " 2>\"" + err_file.string() + "\"";
+    Result r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    const int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+fs::path tmp_dir() {
+    const fs::path d = fs::path(MATRVO_TEST_TMP) / "cmd_run";
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(CmdRun, JsonSummaryHasTheRequiredFields) {
+    const auto r = sandbox("run " + (kScenarios / "antipodal_bicycle.json").string() +
+                           " --method orca --steps 20 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"], "orca");
+    EXPECT_EQ(j["agents"], 50);
+    EXPECT_EQ(j["steps"], 20);
+    for (const char* k : {"reached_goal", "exact_collision_pairs", "exact_collision_ticks",
+                          "mean_step_ms", "max_step_ms", "completion_time"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_LE(j["reached_goal"].get<int>(), 50);
+    EXPECT_GE(j["mean_step_ms"].get<double>(), 0.0);
+}
+
+TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
+    const fs::path a = tmp_dir() / "a.csv", b = tmp_dir() / "b.csv";
+    const std::string scen = (kScenarios / "antipodal_mixed.json").string();
+    ASSERT_EQ(sandbox("run " + scen + " --steps 30 --record " + a.string()).code, 0);
+    ASSERT_EQ(sandbox("run " + scen + " --steps 30 --threads 2 --record " + b.string()).code, 0);
+    const std::string text = slurp(a);
+    EXPECT_EQ(text, slurp(b));  // same scenario and seed, 1 vs 2 threads: identical trajectory
+    std::size_t lines = 0;
+    for (char c : text) lines += c == '\n';
+    EXPECT_EQ(lines, 1u + 31u * 50u);  // header + (initial + 30 ticks) x 50 agents
+    EXPECT_EQ(text.rfind("tick,time,agent,shape,x,y,heading,vx,vy\n", 0), 0u);
+    EXPECT_FALSE(fs::exists(tmp_dir() / "a.csv.tmp-record"));
+}
+
+TEST(CmdRun, RefusesToOverwriteTheScenarioFile) {
+    const fs::path copy = tmp_dir() / "scenario.json";
+    fs::copy_file(kScenarios / "antipodal_bicycle.json", copy, fs::copy_options::overwrite_existing);
+    const std::string before = slurp(copy);
+    const fs::path err = tmp_dir() / "err.txt";
+    const auto r = sandbox("run " + copy.string() + " --steps 2 --record " + copy.string(), err);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(slurp(err).find("refusing to overwrite"), std::string::npos) << slurp(err);
+    EXPECT_EQ(slurp(copy), before);
+}
+
+TEST(CmdRun, BadInputIsAClearErrorWithExitCode2) {
+    const fs::path err = tmp_dir() / "err.txt";
+    const fs::path bad = tmp_dir() / "bad.json";
+    std::ofstream(bad) << R"({"name": "b", "agents": [{"shape": "sedan", "position": [0, "x"]}]})";
+    auto r = sandbox("run " + bad.string(), err);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(slurp(err).find("bad.json: /agents/0/position/1: expected a number"),
+              std::string::npos) << slurp(err);
+    r = sandbox("run " + (kScenarios / "hallway.json").string() + " --method boids", err);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(slurp(err).find("--method: unknown method 'boids'"), std::string::npos) << slurp(err);
+    r = sandbox("run " + (tmp_dir() / "missing.json").string(), err);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(slurp(err).find("cannot open file"), std::string::npos);
+}
+
+TEST(CmdRun, TextSummaryAndNoProgressBarOnAPipe) {
+    const fs::path err = tmp_dir() / "err.txt";
+    const auto r = sandbox("run " + (kScenarios / "hallway.json").string() + " --steps 5", err);
+    ASSERT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("agents at goal:"), std::string::npos);
+    EXPECT_NE(r.out.find("exact collisions:"), std::string::npos);
+    EXPECT_EQ(slurp(err), "");  // stderr is not a terminal: no progress bar
+}
+
+}  // namespace

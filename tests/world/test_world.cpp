@@ -1,0 +1,150 @@
+// The Box2D world: bodies from outlines, determinism across thread counts, the audit on a
+// hand-built pair with a known answer, and the shipped scenarios run to completion.
+#include <gtest/gtest.h>
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "geometry/input_error.hpp"
+#include "scenario/scenario.hpp"
+#include "world/audit.hpp"
+#include "world/trajectory_recorder.hpp"
+#include "world/world.hpp"
+
+namespace matrvo {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kShapes = fs::path(MATRVO_ASSETS_DIR) / "shapes";
+const fs::path kScenarios = fs::path(MATRVO_ASSETS_DIR) / "scenarios";
+
+fs::path tmp_dir() {
+    const fs::path d = fs::path(MATRVO_TEST_TMP) / "world";
+    fs::create_directories(d / "shapes");
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::uint64_t fnv(const std::string& s) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : s) { h ^= c; h *= 0x100000001b3ull; }
+    return h;
+}
+
+TEST(World, BodiesStartAtTheScenarioPoses) {
+    const LoadedScenario sc = load_scenario(kScenarios / "antipodal_mixed.json", kShapes);
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    ASSERT_EQ(w.agent_count(), sc.agents.size());
+    for (std::size_t i = 0; i < w.agent_count(); ++i) {
+        EXPECT_NEAR((w.pose(i).position - sc.agents[i].position).norm(), 0.0, 1e-5);
+        EXPECT_NEAR(std::remainder(w.pose(i).angle - sc.agents[i].heading, 2 * M_PI), 0.0, 1e-6);
+        // The exact pieces cover the outline's area.
+        double area = 0.0;
+        for (const Polygon& p : w.local_pieces(i))
+            for (std::size_t k = 0; k < p.size(); ++k) area += 0.5 * cross(p[k], p[(k + 1) % p.size()]);
+        EXPECT_NEAR(area, w.shape(i).area, 1e-9 * w.shape(i).area);
+    }
+    EXPECT_TRUE(w.colliding_pairs().empty());
+}
+
+// Records a run to CSV and returns the file's hash.
+std::uint64_t recorded_hash(const LoadedScenario& sc, Method m, int threads, int steps,
+                            const std::string& name) {
+    const fs::path out = tmp_dir() / name;
+    World w(sc, WorldOptions{m, threads});
+    TrajectoryRecorder rec(out, sc.file);
+    rec.record(w);
+    for (int t = 0; t < steps; ++t) {
+        w.step();
+        rec.record(w);
+    }
+    rec.finish();
+    return fnv(slurp(out));
+}
+
+TEST(World, DeterministicAcrossThreadCounts) {
+    const LoadedScenario sc = load_scenario(kScenarios / "antipodal_mixed.json", kShapes);
+    for (Method m : all_methods()) {
+        SCOPED_TRACE(std::string(method_name(m)));
+        const auto h1 = recorded_hash(sc, m, 1, 150, "det1.csv");
+        const auto h2 = recorded_hash(sc, m, 2, 150, "det2.csv");
+        const auto h1b = recorded_hash(sc, m, 1, 150, "det1b.csv");
+        EXPECT_EQ(h1, h2);
+        EXPECT_EQ(h1, h1b);
+    }
+}
+
+TEST(World, RecorderRefusesToOverwriteTheScenario) {
+    const fs::path copy = tmp_dir() / "scenario_copy.json";
+    fs::copy_file(kScenarios / "antipodal_mixed.json", copy, fs::copy_options::overwrite_existing);
+    const std::string before = slurp(copy);
+    EXPECT_THROW({ TrajectoryRecorder r(copy, copy); }, InputError);
+    EXPECT_THROW({ TrajectoryRecorder r(tmp_dir() / "." / "scenario_copy.json", copy); },
+                 InputError);
+    EXPECT_EQ(slurp(copy), before);
+}
+
+// Two long thin agents (4 m x 0.3 m) passing side by side with a 0.5 m gap between their
+// bodies: the discs (radius ~2 m) predict a collision, the exact outlines and CTMAT do not.
+LoadedScenario thin_pair(double gap) {
+    const fs::path d = tmp_dir();
+    std::ofstream(d / "shapes" / "rod.json")
+        << R"({"name": "rod", "vertices": [[-2, -0.15], [2, -0.15], [2, 0.15], [-2, 0.15]]})";
+    Scenario s;
+    s.name = "thin_pair";
+    s.shapes_dir = "shapes";
+    s.method = Method::matrvo;
+    ScenarioAgent a;
+    a.shape = "rod";
+    a.position = Vec2(-8, 0);
+    a.goal = Vec2(8, 0);
+    ScenarioAgent b = a;
+    b.position = Vec2(8, 0.3 + gap);
+    b.goal = Vec2(-8, 0.3 + gap);
+    b.heading = M_PI;
+    s.agents = {a, b};
+    return prepare_scenario(s, d / "thin_pair.json", kShapes);
+}
+
+TEST(Audit, ThinAgentsSideBySideKnownAnswer) {
+    const LoadedScenario sc = thin_pair(0.5);
+    const AuditResult r = run_audit(sc, Method::matrvo, 200, 1);
+    const auto& disc = r.counts[static_cast<int>(Representation::disc)];
+    const auto& ctmat = r.counts[static_cast<int>(Representation::ctmat)];
+    const auto& exact = r.counts[static_cast<int>(Representation::exact)];
+    EXPECT_GT(disc.checked, 0u);
+    EXPECT_GT(disc.predicted, 0u);
+    EXPECT_EQ(disc.false_positives, disc.predicted);  // every disc prediction is false
+    EXPECT_DOUBLE_EQ(disc.fp_ratio(), 1.0);
+    EXPECT_GT(disc.overlaps, 0u);                     // the discs even overlap while passing
+    EXPECT_EQ(exact.predicted, 0u);
+    EXPECT_EQ(ctmat.predicted, 0u);
+    EXPECT_EQ(ctmat.false_negatives, 0u);
+    EXPECT_EQ(r.exact_collision_ticks, 0u);
+    EXPECT_EQ(r.reached_goal, 2u);
+}
+
+TEST(Audit, ProxiesNeverMissAnExactPrediction) {
+    // Conservative proxies: whenever the exact outlines collide within tau, so does every proxy.
+    const LoadedScenario sc = load_scenario(kScenarios / "antipodal_bicycle.json", kShapes);
+    for (Method m : all_methods()) {
+        const AuditResult r = run_audit(sc, m, 60, 2);
+        for (Representation rep : kRepresentations) {
+            const auto& c = r.counts[static_cast<int>(rep)];
+            EXPECT_EQ(c.false_negatives, 0u) << method_name(m) << " " << representation_name(rep);
+            EXPECT_LE(c.false_positives, c.predicted);
+            EXPECT_EQ(c.checked, r.counts[3].checked);
+        }
+        EXPECT_EQ(r.counts[3].false_positives, 0u);
+    }
+}
+
+}  // namespace
+}  // namespace matrvo
