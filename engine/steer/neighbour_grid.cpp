@@ -66,11 +66,10 @@ void NeighbourGrid::build(std::span<const Vec2> centres, std::span<const double>
     sorted_x_.resize(n);
     sorted_y_.resize(n);
     sorted_r_.resize(n);
-    // Fill each cell from its start; cell_of_ is reused as the write cursor afterwards is not
-    // needed, so count with a temporary offset taken from cell_start_.
+    // Fill each cell in input order, using cell_start_[c] as the write cursor of cell c; after
+    // the loop every cursor stands at the next cell's start, which the shift below undoes.
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t c = cell_of_[i];
-        // cell_start_[c] is advanced while filling and restored below.
         const std::uint32_t slot = cell_start_[c]++;
         sorted_id_[slot] = static_cast<std::uint32_t>(i);
         sorted_x_[slot] = x_[i];
@@ -118,8 +117,8 @@ std::size_t NeighbourGrid::query(std::uint32_t self, double range,
         const int y0 = std::max(cy - d, 0), y1 = std::min(cy + d, ny_ - 1);
         for (int y = y0; y <= y1; ++y) {
             const bool edge_row = (y == cy - d || y == cy + d);
-            const int step = edge_row ? 1 : 2 * d;
-            for (int x = cx - d; x <= cx + d; x += (step > 0 ? step : 1)) {
+            const int step = edge_row ? 1 : 2 * d;  // d > 0 on inner rows
+            for (int x = cx - d; x <= cx + d; x += step) {
                 if (x < 0 || x >= nx_) continue;
                 const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
                 // Candidates farther than the current limit are rejected on the squared centre
