@@ -1,6 +1,8 @@
 #include "ui/scene_runner.hpp"
 
 #include <chrono>
+#include <functional>
+#include <string>
 #include <cmath>
 
 #include "world/convex_decomposition.hpp"
@@ -69,6 +71,7 @@ void SceneRunner::reset(const LoadedScenario& ls, int threads) {
         obstacles_.push_back(o.vertices);
     }
     const std::size_t n = ids_.size();
+    shape_cache_.clear();  // the prepared scenario owns new ShapeModels after every edit
     agent_cache_.assign(n, -1);
     for (std::size_t k = 0; k < n; ++k) {
         const ShapeModel* sh = shapes_[k].get();
@@ -222,7 +225,7 @@ void SceneRunner::fill_view(render::SceneView& v, int selected) const {
         const auto g = sim_->goal(ids_[k]);
         a.has_goal = g.has_value();
         a.goal = g.value_or(Vec2::Zero());
-        a.color = kinds[static_cast<std::size_t>(agent_cache_[k]) % std::size(kinds)];
+        a.color = kinds[std::hash<std::string>{}(shapes_[k]->name) % std::size(kinds)];
         a.highlight = highlight_[k];
         a.selected = static_cast<int>(k) == selected;
         // Trails of every agent in small scenes; in large ones only the selected agent's, since
