@@ -238,3 +238,43 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance,
 
 }  // namespace
 }  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// The physics-world loop (set_state -> compute_velocities -> read new velocity -> integrate
+// outside) must give exactly what step() gives when the outside integrator is the same.
+TEST(SimulationStepping, ExternalIntegrationMatchesStep) {
+    auto fill = [](Simulation& sim) {
+        std::vector<AgentId> ids;
+        const char* names[] = {"sedan", "pedestrian", "bicycle", "l_robot"};
+        for (int i = 0; i < 12; ++i) {
+            AgentDef d;
+            d.shape = test::shape(names[i % 4]);
+            const double a = 2 * M_PI * i / 12;
+            d.position = Vec2(15 * std::cos(a), 15 * std::sin(a));
+            d.goal = -d.position;
+            d.heading = a + M_PI;
+            d.heading_policy = HeadingPolicy::velocity;
+            ids.push_back(sim.add_agent(d));
+        }
+        return ids;
+    };
+    Simulation a, b;
+    const auto ia = fill(a), ib = fill(b);
+    for (int s = 0; s < 100; ++s) {
+        a.step(0.1);
+        b.compute_velocities(0.1);
+        for (const AgentId id : ib)
+            b.set_state(id, b.position(id) + b.new_velocity(id) * 0.1, b.new_heading(id),
+                        b.new_velocity(id));
+    }
+    for (std::size_t i = 0; i < ia.size(); ++i) {
+        EXPECT_EQ(a.position(ia[i]), b.position(ib[i]));
+        EXPECT_EQ(a.heading(ia[i]), b.heading(ib[i]));
+    }
+    EXPECT_GT((a.position(ia[0]) - Vec2(15, 0)).norm(), 5.0);
+}
+
+}  // namespace
+}  // namespace matrvo
