@@ -411,7 +411,11 @@ void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
     const std::vector<CoverEdge> axis_edges = {{0, 1}};
     std::vector<Circle> current = circles;
     optimise_cover(problem, original, current, edges, 3);
-    if (tuples_union_area(tuples_of(axis, axis_edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
+    // Compare what the builder will deliver: both repaired (the repair can add area).
+    std::vector<Circle> axis_fixed = axis;
+    repair_cover(problem, axis_fixed, axis_edges);
+    repair_cover(problem, current, edges);
+    if (tuples_union_area(tuples_of(axis_fixed, axis_edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
         original = axis;
         circles = std::move(axis);
         edges = axis_edges;
