@@ -14,7 +14,8 @@ namespace matrvo {
 enum class HeadingPolicy {
     fixed,     // the heading never changes by itself
     velocity,  // turn toward the new velocity, at most max_turn_rate (vehicles)
-    fit,       // paper Sec. 6: rotate to fit the clearance ahead (not yet implemented: acts as fixed)
+    fit,       // paper Sec. 6: keep the heading, turn to fit the clearance ahead (heading_fit.hpp),
+               // back to the initial heading when that fits; turns are sweep-checked
 };
 
 struct AgentDef {
@@ -31,7 +32,7 @@ struct AgentDef {
     // w_A / (w_A + w_B) of the correction (ORCA's 1/2 when both are equal). Must be > 0.
     double responsibility = 0.5;
     HeadingPolicy heading_policy = HeadingPolicy::fixed;
-    double max_turn_rate = 1.0;               // rad/s, for HeadingPolicy::velocity
+    double max_turn_rate = 1.0;               // rad/s, for HeadingPolicy::velocity and fit
 };
 
 }  // namespace matrvo

@@ -19,6 +19,7 @@ ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_v
         k.tuple_bound.push_back(tuple_bounding_disc(c0, c1));
     }
     k.ellipse_polygon = circumscribed_polygon(m.ellipse, ellipse_vertices);
+    k.width = WidthTable(m.ctmat);
     // One extent for every method: the disc around the minimum enclosing disc's centre that
     // contains every representation, so the neighbour sets are identical across methods.
     const Vec2 c = m.disc.c;

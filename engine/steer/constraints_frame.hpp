@@ -9,6 +9,7 @@
 
 #include "geometry/circle_hull.hpp"
 #include "shape/shape_model.hpp"
+#include "shape/width_table.hpp"
 #include "steer/half_plane.hpp"
 
 namespace matrvo {
@@ -25,6 +26,7 @@ struct ShapeKind {
     std::vector<Circle> tuple_c0, tuple_c1;  // CTMAT tuples as circle pairs (i == j: twice)
     std::vector<Circle> tuple_bound;         // disc containing each tuple
     Polygon ellipse_polygon;                 // circumscribed polygon of the ellipse (obstacles)
+    WidthTable width;                        // width of the tuples' hull by direction (fit)
 };
 
 ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices);

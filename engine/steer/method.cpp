@@ -5,7 +5,8 @@
 namespace matrvo {
 
 namespace {
-constexpr std::array<Method, 3> kMethods{Method::orca, Method::ervo, Method::matrvo};
+constexpr std::array<Method, 4> kMethods{Method::orca, Method::ervo, Method::matrvo,
+                                         Method::matrvo_pre};
 }  // namespace
 
 std::string_view method_name(Method m) {
@@ -13,6 +14,7 @@ std::string_view method_name(Method m) {
         case Method::orca: return "orca";
         case Method::ervo: return "ervo";
         case Method::matrvo: return "matrvo";
+        case Method::matrvo_pre: return "matrvo-pre";
     }
     return "unknown";
 }

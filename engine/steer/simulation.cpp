@@ -9,7 +9,10 @@
 
 #include "steer/constraints_frame.hpp"
 #include "steer/ervo_table.hpp"
+#include "steer/heading_fit_frame.hpp"
 #include "steer/lp2d.hpp"
+#include "steer/minkowski_table.hpp"
+#include "steer/minkowski_table_lines.hpp"
 #include "steer/neighbour_grid.hpp"
 #include "steer/thread_pool.hpp"
 #include "steer/velocity_obstacle.hpp"
@@ -88,6 +91,9 @@ struct WorkerScratch {
     std::vector<HalfPlane> lines;
     LpScratch lp;
     ConstraintScratch cs;
+    FrameFitScratch fit;
+    std::vector<std::uint32_t> fit_neighbours;
+    std::vector<double> fit_turn_rates;
     std::size_t neighbour_count = 0, line_count = 0, infeasible = 0;  // counters of the current step
 };
 
@@ -112,6 +118,8 @@ struct Simulation::Impl {
     std::unordered_map<const ShapeModel*, std::uint32_t> kind_of;
     std::vector<std::unique_ptr<ErvoTable>> ervo;  // kinds^2 when built
     std::size_t ervo_kinds = 0;
+    std::unique_ptr<MinkowskiTable> tuple_table;   // matrvo-pre; shape ids = kind indices
+    std::size_t tuple_table_kinds = 0;
 
     // Dense per-step arrays (index = dense agent index).
     std::vector<std::uint32_t> dense_slot;
@@ -179,6 +187,14 @@ struct Simulation::Impl {
             }
         ervo = std::move(t);
         ervo_kinds = n;
+    }
+
+    // matrvo-pre: register every new shape kind (in kind order, so table ids equal kind ids).
+    void ensure_tuple_table() {
+        if (params.method != Method::matrvo_pre) return;
+        if (!tuple_table) tuple_table = std::make_unique<MinkowskiTable>();
+        for (; tuple_table_kinds < kinds.size(); ++tuple_table_kinds)
+            tuple_table->add_shape(kinds[tuple_table_kinds].model->ctmat);
     }
 
     void rebuild_edges() {
@@ -310,7 +326,8 @@ struct Simulation::Impl {
             switch (params.method) {
                 case Method::orca: disc_obstacle_lines(f, a, e, w.lines); break;
                 case Method::ervo: ellipse_obstacle_lines(f, a, e, w.cs, w.lines); break;
-                case Method::matrvo: ctmat_obstacle_lines(f, a, e, w.lines); break;
+                case Method::matrvo:
+                case Method::matrvo_pre: ctmat_obstacle_lines(f, a, e, w.lines); break;
             }
         }
         const std::size_t n_obst = w.lines.size();
@@ -327,13 +344,18 @@ struct Simulation::Impl {
                 case Method::orca: disc_agent_lines(f, a, b, w.lines); break;
                 case Method::ervo: ellipse_agent_lines(f, a, b, w.cs, w.lines); break;
                 case Method::matrvo: ctmat_agent_lines(f, a, b, w.lines); break;
+                case Method::matrvo_pre:
+                    ctmat_table_agent_lines(f, *tuple_table, a, b, w.lines);
+                    break;
             }
         }
         return n_obst;
     }
 
-    double heading_after(std::uint32_t a, const Vec2& v, double dt) const {
+    double heading_after(const ConstraintFrame& f, std::uint32_t a, const Vec2& v, double dt,
+                         WorkerScratch& w) const {
         const AgentSlot& s = slots[dense_slot[a]];
+        if (s.def.heading_policy == HeadingPolicy::fit) return fit_heading_of(f, a, v, w);
         if (s.def.heading_policy != HeadingPolicy::velocity) return s.heading;
         // Turn toward the velocity only when moving with purpose: near-zero velocities have no
         // meaningful direction.
@@ -342,6 +364,25 @@ struct Simulation::Impl {
         const double delta = wrap_angle(target - s.heading);
         const double max_turn = s.def.max_turn_rate * dt;
         return wrap_angle(s.heading + std::clamp(delta, -max_turn, max_turn));
+    }
+
+    // Paper Sec. 6 (heading_fit_frame.hpp): the neighbours of this step, each with the turn it
+    // may make itself during the step, and the initial heading as the rest heading.
+    double fit_heading_of(const ConstraintFrame& f, std::uint32_t a, const Vec2& v,
+                          WorkerScratch& w) const {
+        const AgentSlot& s = slots[dense_slot[a]];
+        const auto k = static_cast<std::size_t>(params.max_neighbours);
+        w.fit_neighbours.clear();
+        w.fit_turn_rates.clear();
+        for (std::uint32_t j = 0; j < d_neigh_count[a]; ++j) {
+            const std::uint32_t b = d_neigh[a * k + j];
+            const AgentDef& db = slots[dense_slot[b]].def;
+            w.fit_neighbours.push_back(b);
+            w.fit_turn_rates.push_back(db.heading_policy == HeadingPolicy::fixed ? 0.0
+                                                                                 : db.max_turn_rate);
+        }
+        return fit_heading(f, a, w.fit_neighbours, w.fit_turn_rates, kinds[s.kind].width,
+                           s.def.heading, v, d_pref[a], s.def.max_turn_rate, w.fit);
     }
 
     // See SimParams::sidestep. Only the objective changes: the result still satisfies every
@@ -367,6 +408,7 @@ struct Simulation::Impl {
     void compute(double dt) {
         ensure_threads();
         ensure_ervo_tables();
+        ensure_tuple_table();
         rebuild_edges();
         prepare(dt);
         const ConstraintFrame f = frame(dt);
@@ -381,7 +423,7 @@ struct Simulation::Impl {
                 Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
                 if (params.sidestep) v = sidestep(a, v, n_obst, w);
                 d_new_vel[a] = v;
-                d_new_heading[a] = heading_after(a, v, dt);
+                d_new_heading[a] = heading_after(f, a, v, dt, w);
                 w.neighbour_count += d_neigh_count[a];
                 w.line_count += w.lines.size();
                 w.infeasible += w.lp.feasible ? 0 : 1;
@@ -592,6 +634,14 @@ void Simulation::integrate(double dt) {
 }
 
 double Simulation::time() const { return impl_->time; }
+
+std::size_t Simulation::table_memory_bytes() const {
+    std::size_t bytes = 0;
+    for (const auto& t : impl_->ervo)
+        if (t) bytes += t->memory_bytes();
+    if (impl_->tuple_table) bytes += impl_->tuple_table->memory_bytes();
+    return bytes;
+}
 const StepStats& Simulation::stats() const { return impl_->stats; }
 
 std::vector<HalfPlane> Simulation::constraints(AgentId id, double dt) const {
@@ -599,6 +649,7 @@ std::vector<HalfPlane> Simulation::constraints(AgentId id, double dt) const {
     m.agent(id);  // validates the id before any work
     m.ensure_threads();
     m.ensure_ervo_tables();
+    m.ensure_tuple_table();
     m.rebuild_edges();
     m.prepare(dt);
     const ConstraintFrame f = m.frame(dt);

@@ -122,6 +122,8 @@ public:
     // position += new_velocity * dt, velocity = new_velocity, heading = new_heading.
     void integrate(double dt);
     double time() const;  // sum of the dt passed to integrate
+    // Memory of the precomputed tables built so far (ERVO ellipse sums, matrvo-pre tuple sums).
+    std::size_t table_memory_bytes() const;
     const StepStats& stats() const;
 
     // The velocity constraints that agent `id` would receive now (obstacle lines first, then

@@ -30,7 +30,9 @@ std::vector<AgentDef> ring_scene(int n) {
         d.position = Vec2(radius * std::cos(ang) + jitter(rng), radius * std::sin(ang) + jitter(rng));
         d.goal = -d.position;
         d.heading = ang + M_PI;
-        d.heading_policy = i % 2 ? HeadingPolicy::velocity : HeadingPolicy::fixed;
+        const HeadingPolicy policies[] = {HeadingPolicy::fixed, HeadingPolicy::velocity,
+                                          HeadingPolicy::fit};
+        d.heading_policy = policies[i % 3];
         d.responsibility = 0.3 + 0.1 * (i % 5);
         out.push_back(d);
     }
@@ -94,8 +96,8 @@ TEST_P(Determinism, OneAndTwoThreadsAndAnyInsertionOrder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, Determinism,
-                         ::testing::Values(Method::orca, Method::ervo, Method::matrvo),
-                         [](const auto& info) { return std::string(method_name(info.param)); });
+                         ::testing::ValuesIn(all_methods()),
+                         [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace
 }  // namespace matrvo

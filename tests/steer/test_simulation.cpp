@@ -233,8 +233,8 @@ TEST_P(ObstacleAvoidance, ExactOutlineNeverEntersConvexOrNonConvexObstacles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance,
-                         ::testing::Values(Method::orca, Method::ervo, Method::matrvo),
-                         [](const auto& info) { return std::string(method_name(info.param)); });
+                         ::testing::ValuesIn(all_methods()),
+                         [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace
 }  // namespace matrvo

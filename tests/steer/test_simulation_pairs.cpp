@@ -95,14 +95,14 @@ const std::pair<const char*, const char*> kPairs[] = {
 
 INSTANTIATE_TEST_SUITE_P(
     AllMethods, TwoAgents,
-    ::testing::Combine(::testing::Values(Method::orca, Method::ervo, Method::matrvo),
+    ::testing::Combine(::testing::ValuesIn(all_methods()),
                        ::testing::ValuesIn(kPairs),
                        ::testing::Values(Encounter::head_on, Encounter::crossing,
                                          Encounter::overtaking)),
     [](const ::testing::TestParamInfo<PairParam>& info) {
         const Method m = std::get<0>(info.param);
         const auto names = std::get<1>(info.param);
-        return std::string(method_name(m)) + "_" + names.first + "_" + names.second + "_" +
+        return test::test_name(method_name(m)) + "_" + names.first + "_" + names.second + "_" +
                encounter_name(std::get<2>(info.param));
     });
 

@@ -18,6 +18,14 @@ inline std::shared_ptr<const ShapeModel> shape(const std::string& name) {
     return shapes().get(name);
 }
 
+// A method name usable in a test name ("matrvo-pre" -> "matrvo_pre").
+inline std::string test_name(std::string_view name) {
+    std::string s(name);
+    for (char& c : s)
+        if (c == '-') c = '_';
+    return s;
+}
+
 // The exact outline of an agent at its current pose.
 inline Polygon world_outline(const Simulation& sim, AgentId id) {
     const ShapeModel& m = sim.shape(id);
