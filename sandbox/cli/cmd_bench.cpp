@@ -1,4 +1,4 @@
-// sandbox bench [--agents N,...] [--methods orca,ervo,matrvo] [--tuples K] [--threads T,...]
+// sandbox bench [--agents N,...] [--methods orca,ervo,matrvo,matrvo-pre] [--tuples K] [--threads T,...]
 //               [--steps S] [--scenes ring,lattice] [--json]
 // Steering speed of every method on the same outlines: the antipodal circle and a dense lattice
 // crossing. Methods are measured interleaved, step by step in one run, so that machine noise
@@ -184,7 +184,7 @@ int bench(const BenchArgs& a) {
                 rows.insert(rows.end(), r.begin(), r.end());
                 if (!a.json) {
                     for (const Row& x : r)
-                        std::printf("%-8s %-7s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
+                        std::printf("%-8s %-10s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
                                     "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
                                     x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
                                     x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
