@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "geometry/swept_tuple.hpp"
+#include "steer/simulation.hpp"
+#include "test_simulation_util.hpp"
 
 namespace matrvo {
 namespace {
@@ -279,6 +281,84 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
     EXPECT_GT(clear, 50);
     EXPECT_GT(blocked, 50);
     EXPECT_GT(margin_cases, 30);
+}
+
+}  // namespace
+}  // namespace matrvo
+
+// ---- the fit policy inside the simulation: the hallway (paper Sec. 7) ----
+namespace matrvo {
+namespace {
+
+// Two sedans standing across a 5 m hallway must pass each other. Broadside (4.5 m) they cannot;
+// turned along the hallway (1.8 m) they can. With `fit` both reach their goals and their CTMAT
+// tuples (which contain the outlines) never overlap each other or the walls; with `fixed`
+// they never get past each other (one may push the other back to its start). Returns the number
+// of agents at their goals; `passed`: they swapped sides.
+int hallway(HeadingPolicy policy, Method method, double& min_separation, bool& passed) {
+    SimParams p;
+    p.method = method;
+    Simulation sim(p);
+    sim.add_obstacle({{-25, 2.5}, {25, 2.5}, {25, 6}, {-25, 6}});
+    sim.add_obstacle({{-25, -6}, {25, -6}, {25, -2.5}, {-25, -2.5}});
+    AgentDef d;
+    d.shape = test::shape("sedan");
+    d.max_speed = 1.5;
+    d.pref_speed = 1.2;
+    d.goal_radius = 1.0;
+    d.max_turn_rate = 0.8;
+    d.heading_policy = policy;
+    d.heading = M_PI / 2;
+    d.position = Vec2(-12, 0);
+    d.goal = Vec2(12, 0);
+    const AgentId a = sim.add_agent(d);
+    d.position = Vec2(12, 0);
+    d.goal = Vec2(-12, 0);
+    const AgentId b = sim.add_agent(d);
+    const std::vector<FitPiece> walls{edge(Vec2(-25, 2.5), Vec2(25, 2.5)),
+                                      edge(Vec2(-25, -2.5), Vec2(25, -2.5))};
+    auto tuples = [&](AgentId id) {
+        std::vector<std::vector<Circle>> out;
+        const ShapeModel& m = sim.shape(id);
+        const double h = sim.heading(id);
+        for (const TupleIndex& t : m.ctmat.tuples) {
+            std::vector<Circle> c;
+            for (int i : {t.i, t.j})
+                c.push_back({sim.position(id) + rotate(m.ctmat.circles[static_cast<size_t>(i)].c,
+                                                       std::cos(h), std::sin(h)),
+                             m.ctmat.circles[static_cast<size_t>(i)].r});
+            out.push_back(c);
+        }
+        return out;
+    };
+    min_separation = 1e300;
+    for (int step = 0; step < 600; ++step) {
+        sim.step(0.1);
+        const auto ta = tuples(a), tb = tuples(b);
+        for (const auto& x : ta)
+            for (const auto& y : tb) min_separation = std::min(min_separation, hull_separation(x, y));
+        for (const auto* t : {&ta, &tb})
+            for (const auto& x : *t)
+                for (const FitPiece& w : walls)
+                    min_separation = std::min(
+                        min_separation, hull_separation(x, std::vector<Circle>{w.c0, w.c1}));
+        if (sim.reached_goal(a) && sim.reached_goal(b)) break;
+    }
+    passed = sim.position(a).x() > sim.position(b).x();
+    return int(sim.reached_goal(a)) + int(sim.reached_goal(b));
+}
+
+TEST(FitPolicy, HallwaySedansPassOnlyWhenTheyTurn) {
+    for (Method m : {Method::matrvo, Method::matrvo_pre}) {
+        double sep = 0.0;
+        bool passed = false;
+        EXPECT_EQ(hallway(HeadingPolicy::fit, m, sep, passed), 2) << method_name(m);
+        EXPECT_TRUE(passed) << method_name(m);
+        EXPECT_GT(sep, 0.0) << method_name(m);
+        EXPECT_LT(hallway(HeadingPolicy::fixed, m, sep, passed), 2) << method_name(m);
+        EXPECT_FALSE(passed) << method_name(m);
+        EXPECT_GT(sep, -1e-9) << method_name(m);
+    }
 }
 
 }  // namespace

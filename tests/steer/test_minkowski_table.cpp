@@ -12,6 +12,8 @@
 
 #include "geometry/swept_tuple.hpp"
 #include "shape/shape_file.hpp"
+#include "steer/simulation.hpp"
+#include "test_simulation_util.hpp"
 
 namespace matrvo {
 namespace {
@@ -188,6 +190,78 @@ TEST(MinkowskiTable, ShippedShapesContainExactSums) {
         for (const Circle& c : exact_sum(shapes[sa], shapes[sa].tuples[ta], ha, shapes[sb],
                                          shapes[sb].tuples[tb], hb, pos))
             ASSERT_TRUE(hull_contains_circle(hull, c, 1e-10)) << "trial " << trial;
+    }
+}
+
+}  // namespace
+}  // namespace matrvo
+
+// ---- matrvo-pre inside the simulation ----
+namespace matrvo {
+namespace {
+
+// Head-on (lanes 1 m apart) and crossing encounters steered with matrvo-pre: both reach their
+// goals and their exact outlines never touch.
+TEST(MatrvoPre, EncountersReachGoalsWithoutExactOverlap) {
+    const std::pair<const char*, const char*> pairs[] = {
+        {"sedan", "sedan"}, {"bus", "bicycle"}, {"l_robot", "forklift"}};
+    for (const auto& [na, nb] : pairs)
+        for (int crossing = 0; crossing < 2; ++crossing) {
+            SimParams p;
+            p.method = Method::matrvo_pre;
+            p.neighbour_dist = 15.0;
+            Simulation sim(p);
+            AgentDef a, b;
+            a.shape = test::shape(na);
+            b.shape = test::shape(nb);
+            const double s = a.shape->disc.r + b.shape->disc.r + 8.0;
+            a.position = Vec2(-s, crossing ? 0.0 : 0.5);
+            a.goal = Vec2(s, crossing ? 0.0 : 0.5);
+            b.position = crossing ? Vec2(0, -s - 1.0) : Vec2(s, -0.5);
+            b.heading = crossing ? M_PI / 2 : M_PI;
+            b.goal = crossing ? Vec2(0, s) : Vec2(-s, -0.5);
+            a.goal_radius = b.goal_radius = 0.3;
+            const AgentId ia = sim.add_agent(a), ib = sim.add_agent(b);
+            for (int step = 0; step < 4000; ++step) {
+                sim.step(0.05);
+                ASSERT_FALSE(test::outlines_overlap(sim, ia, ib))
+                    << na << "/" << nb << " crossing " << crossing << " t=" << sim.time();
+                if (sim.reached_goal(ia) && sim.reached_goal(ib)) break;
+            }
+            EXPECT_TRUE(sim.reached_goal(ia) && sim.reached_goal(ib))
+                << na << "/" << nb << " crossing " << crossing;
+        }
+}
+
+// The table's half-planes are the exact ones up to the bin's conservativeness: with the same
+// state, matrvo-pre gives one line per tuple pair like matrvo, each within a few centimetres
+// per second of it (relative velocity space) for metre-sized tuples.
+TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
+    for (Method m : {Method::matrvo, Method::matrvo_pre}) EXPECT_FALSE(method_name(m).empty());
+    EXPECT_EQ(parse_method("matrvo-pre"), Method::matrvo_pre);
+    SimParams p;
+    p.method = Method::matrvo;
+    Simulation sim(p);
+    AgentDef a, b;
+    a.shape = test::shape("sedan");
+    b.shape = test::shape("bus");
+    a.position = Vec2(0, 0);
+    a.velocity = Vec2(1, 0);
+    b.position = Vec2(9, 3);
+    b.heading = 2.0;
+    b.velocity = Vec2(-1, 0);
+    const AgentId ia = sim.add_agent(a);
+    sim.add_agent(b);
+    const auto exact = sim.constraints(ia, 0.1);
+    p.method = Method::matrvo_pre;
+    sim.set_params(p);
+    const auto pre = sim.constraints(ia, 0.1);
+    ASSERT_EQ(exact.size(), pre.size());
+    ASSERT_GT(exact.size(), 0u);
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_NEAR(exact[i].direction.dot(pre[i].direction), 1.0, 0.02);
+        // Signed offset of the lines' points across the exact line.
+        EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.1);
     }
 }
 
