@@ -37,8 +37,16 @@ case "$mode" in
   build) ;;
   run)
     mkdir -p out
-    "$BUILD_DIR"/bin/sandbox ctmat assets/shapes/*.json --svg out/ctmat
+    sandbox="$BUILD_DIR"/bin/sandbox
+    echo "== CTMAT, disc and ellipse of every shipped outline =="
+    "$sandbox" ctmat assets/shapes/*.json --svg out/ctmat
     echo "pictures: out/ctmat/*.svg"
+    echo
+    echo "== Audit of the default scenario (assets/scenarios/antipodal_mixed.json), all methods =="
+    "$sandbox" audit assets/scenarios/antipodal_mixed.json --methods orca,ervo,matrvo
+    echo
+    "$sandbox" shot assets/scenarios/antipodal_mixed.json --out out/antipodal_mixed.png --step 100
+    echo "screenshot: out/antipodal_mixed.png"
     ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
