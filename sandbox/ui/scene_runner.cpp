@@ -1,11 +1,10 @@
 #include "ui/scene_runner.hpp"
 
-#include <chrono>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
-#include <cmath>
 
-#include "world/convex_decomposition.hpp"
 #include "world/exact_contact.hpp"
 #include "world/proxy_contact.hpp"
 
@@ -20,7 +19,16 @@ Representation representation_of(Method m) {
     }
 }
 
-// Distance from the shape's local origin to its farthest outline vertex.
+matrvo::Representation engine_representation(int r) {
+    switch (r) {
+        case 0: return matrvo::Representation::disc;
+        case 1: return matrvo::Representation::ellipse;
+        default: return matrvo::Representation::ctmat;
+    }
+}
+
+// Distance from the shape's local origin to the farthest point of its outline or of any proxy,
+// so that two agents whose discs of this radius are apart cannot overlap in any representation.
 double bounding_radius(const ShapeModel& s) {
     double r = 0.0;
     for (const Vec2& v : s.outline) r = std::max(r, v.norm());
@@ -36,170 +44,127 @@ SceneRunner::SceneRunner() = default;
 SceneRunner::~SceneRunner() = default;
 
 void SceneRunner::reset(const LoadedScenario& ls, int threads) {
-    const Scenario& s = ls.scenario;
-    SimParams p;
-    p.method = s.method;
-    p.tau = s.tau;
-    p.tau_obstacle = s.tau_obstacle;
-    p.neighbour_dist = s.neighbour_dist;
-    p.max_neighbours = s.max_neighbours;
-    p.threads = std::max(1, threads);
-    sim_ = std::make_unique<Simulation>(p);
-    tau_ = s.tau;
-    dt_ = s.time_step > 0 ? s.time_step : 0.1;
-    selected_rep_ = representation_of(s.method);
-    ids_.clear();
-    shapes_.clear();
-    for (const ScenarioAgent& a : ls.agents) {
-        AgentDef d;
-        d.shape = ls.shapes.at(a.shape);
-        d.position = a.position;
-        d.heading = a.heading;
-        d.goal = a.goal;
-        d.goal_radius = a.params.goal_radius;
-        d.max_speed = a.params.max_speed;
-        d.pref_speed = a.params.pref_speed;
-        d.responsibility = a.params.responsibility;
-        d.heading_policy = a.params.heading_policy;
-        d.max_turn_rate = a.params.max_turn_rate;
-        ids_.push_back(sim_->add_agent(d));
-        shapes_.push_back(d.shape);
-    }
+    world_ = std::make_unique<World>(ls, WorldOptions{ls.scenario.method, std::max(1, threads)});
+    auditor_ = std::make_unique<Auditor>();
+    selected_rep_ = representation_of(ls.scenario.method);
     obstacles_.clear();
-    for (const Obstacle& o : s.obstacles) {
-        sim_->add_obstacle(o.vertices);
-        obstacles_.push_back(o.vertices);
-    }
-    const std::size_t n = ids_.size();
-    shape_cache_.clear();  // the prepared scenario owns new ShapeModels after every edit
-    agent_cache_.assign(n, -1);
-    for (std::size_t k = 0; k < n; ++k) {
-        const ShapeModel* sh = shapes_[k].get();
-        int idx = -1;
-        for (std::size_t c = 0; c < shape_cache_.size(); ++c)
-            if (shape_cache_[c].shape == sh) idx = static_cast<int>(c);
-        if (idx < 0) {
-            shape_cache_.push_back({sh, convex_decomposition(sh->outline)});
-            idx = static_cast<int>(shape_cache_.size()) - 1;
-        }
-        agent_cache_[k] = idx;
-    }
-    placed_.resize(n);
-    circles_.resize(n);
-    pos_.resize(n);
-    vel_.resize(n);
+    for (const Obstacle& o : ls.scenario.obstacles) obstacles_.push_back(o.vertices);
+    const std::size_t n = world_->agent_count();
     bound_r_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) bound_r_[k] = bounding_radius(world_->shape(k));
+    centres_.resize(n);
+    circles_.resize(n);
     highlight_.assign(n, render::Highlight::none);
     trails_.assign(n, {});
-    collided_pairs_.clear();
     stats_ = RunStats{};
     stats_.agents = static_cast<int>(n);
-    total_ms_ = 0.0;
-    for (std::size_t k = 0; k < n; ++k) bound_r_[k] = bounding_radius(*shapes_[k]);
-    audit();
+    copy_stats();
+    highlight();
 }
 
 void SceneRunner::step() {
-    if (!sim_) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    sim_->step(dt_);
-    const auto t1 = std::chrono::steady_clock::now();
-    stats_.last_step_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    total_ms_ += stats_.last_step_ms;
-    ++stats_.steps;
-    stats_.mean_step_ms = total_ms_ / stats_.steps;
-    stats_.time = sim_->time();
-    // Trail samples every kTrailEvery steps, the last trail_len_ of them.
-    if (stats_.steps % kTrailEvery == 0)
-        for (std::size_t k = 0; k < ids_.size(); ++k) {
+    if (!world_) return;
+    // The audit asks its question of the state each tick starts from (as `sandbox audit` does).
+    if (audit_enabled) auditor_->observe(*world_);
+    const double before_ms = world_->stats().total_step_ms;
+    world_->step();
+    stats_.last_step_ms = world_->stats().total_step_ms - before_ms;
+    // Trail samples every kTrailEvery ticks, the last trail_len_ of them.
+    if (world_->tick() % kTrailEvery == 0)
+        for (std::size_t k = 0; k < world_->agent_count(); ++k) {
             auto& t = trails_[k];
             if (static_cast<int>(t.size()) >= trail_len_) t.erase(t.begin());
-            t.push_back(sim_->position(ids_[k]));
+            t.push_back(world_->pose(k).position);
         }
-    audit();
+    copy_stats();
+    highlight();
 }
 
-void SceneRunner::place(std::size_t k) {
-    const AgentId id = ids_[k];
-    pos_[k] = sim_->position(id);
-    vel_[k] = sim_->velocity(id);
-    const double h = sim_->heading(id);
-    const auto& pieces = shape_cache_[static_cast<std::size_t>(agent_cache_[k])].pieces;
-    place_pieces(pieces, Pose{pos_[k], h}, placed_[k]);
-    const auto& local = shapes_[k]->ctmat.circles;
-    circles_[k].resize(local.size());
-    for (std::size_t i = 0; i < local.size(); ++i) circles_[k][i] = place_circle(local[i], pos_[k], h);
-}
-
-void SceneRunner::audit() {
-    const std::size_t n = ids_.size();
-    stats_.at_goal = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        place(k);
-        highlight_[k] = render::Highlight::none;
-        if (sim_->reached_goal(ids_[k])) ++stats_.at_goal;
+void SceneRunner::copy_stats() {
+    const World& w = *world_;
+    const matrvo::RunStats& ws = w.stats();
+    stats_.steps = w.tick();
+    stats_.time = w.time();
+    stats_.mean_step_ms = ws.ticks > 0 ? ws.total_step_ms / ws.ticks : 0.0;
+    stats_.at_goal = static_cast<int>(w.agents_at_goal());
+    stats_.exact_collision_pairs = static_cast<int>(ws.exact_collision_pairs.size());
+    stats_.exact_collision_ticks = static_cast<long>(ws.exact_collision_ticks);
+    for (int r = 0; r < kRepresentations; ++r) {
+        const AuditCounts& c = auditor_->counts(engine_representation(r));
+        stats_.predicted[static_cast<std::size_t>(r)] = static_cast<long>(c.predicted);
+        stats_.false_positives[static_cast<std::size_t>(r)] = static_cast<long>(c.false_positives);
     }
-    stats_.exact_contacts_now = 0;
-    if (!audit_enabled) return;
-    // All pairs whose bounding discs can meet within tau (a cheap filter; exact tests follow).
-    for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = a + 1; b < n; ++b) {
-            const double reach = bound_r_[a] + bound_r_[b] + (vel_[a] - vel_[b]).norm() * tau_;
-            if ((pos_[a] - pos_[b]).squaredNorm() > reach * reach) continue;
-            const double ha = sim_->heading(ids_[a]), hb = sim_->heading(ids_[b]);
-            const ShapeModel &sa = *shapes_[a], &sb = *shapes_[b];
-            const bool exact_now = outlines_overlap(placed_[a], placed_[b]);
-            const bool exact_tau =
-                exact_now || outlines_collide_within(placed_[a], vel_[a], placed_[b], vel_[b], tau_);
-            const Circle da = place_circle(sa.disc, pos_[a], ha), db = place_circle(sb.disc, pos_[b], hb);
-            const Ellipse ea = place_ellipse(sa.ellipse, pos_[a], ha);
-            const Ellipse eb = place_ellipse(sb.ellipse, pos_[b], hb);
-            const PlacedCtmat ca{circles_[a], sa.ctmat.tuples}, cb{circles_[b], sb.ctmat.tuples};
-            const std::array<bool, kRepresentations> pred = {
-                discs_collide_within(da, vel_[a], db, vel_[b], tau_),
-                ellipses_collide_within(ea, vel_[a], eb, vel_[b], tau_),
-                ctmats_collide_within(ca, vel_[a], cb, vel_[b], tau_)};
-            for (int r = 0; r < kRepresentations; ++r) {
-                stats_.predicted[r] += pred[r];
-                stats_.false_positives[r] += pred[r] && !exact_tau;
-            }
-            if (exact_now) {
-                ++stats_.exact_contacts_now;
-                ++stats_.exact_collision_ticks;
-                collided_pairs_.insert({static_cast<int>(a), static_cast<int>(b)});
-                highlight_[a] = highlight_[b] = render::Highlight::exact_contact;
-                continue;
-            }
-            bool rep_now = false;
-            switch (selected_rep_) {
-                case Representation::disc: rep_now = discs_overlap(da, db); break;
-                case Representation::ellipse: rep_now = ellipses_overlap(ea, eb); break;
-                case Representation::ctmat: rep_now = ctmats_overlap(ca, cb); break;
-            }
-            if (rep_now) {
-                for (std::size_t k : {a, b})
-                    if (highlight_[k] == render::Highlight::none)
-                        highlight_[k] = render::Highlight::false_positive;
-            }
-        }
-    stats_.exact_collision_pairs = static_cast<int>(collided_pairs_.size());
 }
 
-Vec2 SceneRunner::position(std::size_t k) const { return sim_->position(ids_[k]); }
-double SceneRunner::heading(std::size_t k) const { return sim_->heading(ids_[k]); }
-const ShapeModel& SceneRunner::shape(std::size_t k) const { return *shapes_[k]; }
+void SceneRunner::highlight() {
+    const World& w = *world_;
+    const std::size_t n = w.agent_count();
+    std::fill(highlight_.begin(), highlight_.end(), render::Highlight::none);
+    // Red: the World's exact contacts after the last tick. Before the first tick the World has
+    // not counted yet, so the pass below finds them with the same exact test.
+    for (const auto& [a, b] : w.colliding_pairs())
+        highlight_[static_cast<std::size_t>(a)] = highlight_[static_cast<std::size_t>(b)] =
+            render::Highlight::exact_contact;
+    stats_.exact_contacts_now = static_cast<int>(w.colliding_pairs().size());
+    const bool initial = w.tick() == 0;
+    if (!audit_enabled && !initial) return;
+    for (std::size_t k = 0; k < n; ++k) centres_[k] = w.pose(k).position;
+    broad_.pairs(centres_, bound_r_, 0.0, pairs_);
+    if (selected_rep_ == Representation::ctmat)
+        for (std::size_t k = 0; k < n; ++k) {
+            const Pose p = w.pose(k);
+            const auto& local = w.shape(k).ctmat.circles;
+            circles_[k].resize(local.size());
+            for (std::size_t i = 0; i < local.size(); ++i)
+                circles_[k][i] = place_circle(local[i], p.position, p.angle);
+        }
+    for (const auto& [ia, ib] : pairs_) {
+        const auto a = static_cast<std::size_t>(ia), b = static_cast<std::size_t>(ib);
+        const Pose pa = w.pose(a), pb = w.pose(b);
+        const ShapeModel &sa = w.shape(a), &sb = w.shape(b);
+        bool rep_now = false;
+        switch (selected_rep_) {
+            case Representation::disc:
+                rep_now = discs_overlap(place_circle(sa.disc, pa.position, pa.angle),
+                                        place_circle(sb.disc, pb.position, pb.angle));
+                break;
+            case Representation::ellipse:
+                rep_now = ellipses_overlap(place_ellipse(sa.ellipse, pa.position, pa.angle),
+                                           place_ellipse(sb.ellipse, pb.position, pb.angle));
+                break;
+            case Representation::ctmat:
+                rep_now = ctmats_overlap(PlacedCtmat{circles_[a], sa.ctmat.tuples},
+                                         PlacedCtmat{circles_[b], sb.ctmat.tuples});
+                break;
+        }
+        // Every representation contains the outline, so exact contact implies rep_now and only
+        // those pairs need the exact test.
+        if (!rep_now) continue;
+        if (outlines_overlap(w.placed_pieces(a), w.placed_pieces(b))) {
+            if (initial) {
+                ++stats_.exact_contacts_now;
+                highlight_[a] = highlight_[b] = render::Highlight::exact_contact;
+            }
+            continue;
+        }
+        if (!audit_enabled) continue;
+        for (std::size_t k : {a, b})
+            if (highlight_[k] == render::Highlight::none) highlight_[k] = render::Highlight::false_positive;
+    }
+}
 
-int SceneRunner::pick(const Vec2& w) const {
-    for (int k = static_cast<int>(ids_.size()) - 1; k >= 0; --k) {
+int SceneRunner::pick(const Vec2& p) const {
+    if (!world_) return -1;
+    for (int k = static_cast<int>(world_->agent_count()) - 1; k >= 0; --k) {
         const auto i = static_cast<std::size_t>(k);
-        const Vec2 local = rotate(w - pos_[i], std::cos(sim_->heading(ids_[i])),
-                                  -std::sin(sim_->heading(ids_[i])));
+        const Pose pose = world_->pose(i);
+        const Vec2 local = rotate(p - pose.position, std::cos(pose.angle), -std::sin(pose.angle));
         // Even-odd rule on the exact outline.
-        const Polygon& o = shapes_[i]->outline;
+        const Polygon& o = world_->shape(i).outline;
         bool in = false;
-        for (std::size_t p = 0, q = o.size() - 1; p < o.size(); q = p++)
-            if ((o[p].y() > local.y()) != (o[q].y() > local.y()) &&
-                local.x() < (o[q].x() - o[p].x()) * (local.y() - o[p].y()) / (o[q].y() - o[p].y()) + o[p].x())
+        for (std::size_t a = 0, b = o.size() - 1; a < o.size(); b = a++)
+            if ((o[a].y() > local.y()) != (o[b].y() > local.y()) &&
+                local.x() < (o[b].x() - o[a].x()) * (local.y() - o[a].y()) / (o[b].y() - o[a].y()) + o[a].x())
                 in = !in;
         if (in) return k;
     }
@@ -207,7 +172,7 @@ int SceneRunner::pick(const Vec2& w) const {
 }
 
 void SceneRunner::fill_view(render::SceneView& v, int selected) const {
-    const std::size_t n = ids_.size();
+    const std::size_t n = agent_count();
     v.agents.resize(n);
     v.obstacles = obstacles_;
     v.trail_points.clear();
@@ -218,21 +183,22 @@ void SceneRunner::fill_view(render::SceneView& v, int selected) const {
         render::rgba(200, 170, 70), render::rgba(80, 175, 185), render::rgba(190, 120, 90)};
     for (std::size_t k = 0; k < n; ++k) {
         render::AgentView& a = v.agents[k];
-        a.shape = shapes_[k].get();
-        a.position = pos_[k];
-        a.heading = sim_->heading(ids_[k]);
-        a.velocity = vel_[k];
-        const auto g = sim_->goal(ids_[k]);
+        const Pose pose = world_->pose(k);
+        a.shape = &world_->shape(k);
+        a.position = pose.position;
+        a.heading = pose.angle;
+        a.velocity = world_->velocity(k);
+        const auto g = world_->goal(k);
         a.has_goal = g.has_value();
         a.goal = g.value_or(Vec2::Zero());
-        a.color = kinds[std::hash<std::string>{}(shapes_[k]->name) % std::size(kinds)];
+        a.color = kinds[std::hash<std::string>{}(a.shape->name) % std::size(kinds)];
         a.highlight = highlight_[k];
         a.selected = static_cast<int>(k) == selected;
         // Trails of every agent in small scenes; in large ones only the selected agent's, since
         // each segment is a primitive and llvmpipe's cost is per primitive.
         if (n <= kTrailsForAll || static_cast<int>(k) == selected) {
             v.trail_points.insert(v.trail_points.end(), trails_[k].begin(), trails_[k].end());
-            v.trail_points.push_back(pos_[k]);
+            v.trail_points.push_back(pose.position);
         }
         v.trail_offsets.push_back(static_cast<int>(v.trail_points.size()));
     }
