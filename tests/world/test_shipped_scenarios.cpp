@@ -18,6 +18,7 @@ const fs::path kScenarios = fs::path(MATRVO_ASSETS_DIR) / "scenarios";
 struct Outcome {
     std::size_t agents = 0, at_goal = 0, collisions = 0, obstacle_collisions = 0;
     int steps = 0;
+    double x0 = 0.0, x1 = 0.0;  // final x of the first two agents
 };
 
 Outcome run(const std::string& name, Method m, int threads = 2) {
@@ -26,7 +27,8 @@ Outcome run(const std::string& name, Method m, int threads = 2) {
     const int steps = sc.scenario.steps();
     for (int t = 0; t < steps && w.agents_at_goal() < w.agent_count(); ++t) w.step();
     return Outcome{w.agent_count(), w.agents_at_goal(), w.stats().exact_collision_ticks,
-                   w.stats().obstacle_collision_ticks, w.tick()};
+                   w.stats().obstacle_collision_ticks, w.tick(), w.pose(0).position.x(),
+                   w.agent_count() > 1 ? w.pose(1).position.x() : 0.0};
 }
 
 class ShippedScenario : public ::testing::TestWithParam<const char*> {};
@@ -45,18 +47,22 @@ INSTANTIATE_TEST_SUITE_P(World, ShippedScenario,
                                            "road_crossing"));
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
-    // The 5 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m).
+    // The 4.6 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m):
+    // the agents never get past each other (one may reach its goal if it pushes the other
+    // back out of the hallway, so "passing" is judged by their order along it).
     for (Method m : {Method::orca, Method::ervo}) {
         const Outcome o = run("hallway", m, 1);
-        EXPECT_EQ(o.at_goal, 0u) << method_name(m);
+        EXPECT_LT(o.at_goal, 2u) << method_name(m);
+        EXPECT_LT(o.x0, o.x1) << method_name(m);
     }
 }
 
-// Expected to fail until the orientation update (issue 5, the `fit` heading policy) lets the
-// sedans turn along the hallway: standing across it they are 4.5 m wide and cannot pass.
-TEST(Hallway, DISABLED_CtmatAgentsTurnAndPass) {
+// Standing diagonally the sedans are 4.3 m wide: they pass only by turning along the hallway
+// (the `fit` heading policy, paper Sec. 6).
+TEST(Hallway, CtmatAgentsTurnAndPass) {
     const Outcome o = run("hallway", Method::matrvo, 1);
     EXPECT_EQ(o.at_goal, 2u);
+    EXPECT_GT(o.x0, o.x1);
     EXPECT_EQ(o.collisions, 0u);
     EXPECT_EQ(o.obstacle_collisions, 0u);
 }
