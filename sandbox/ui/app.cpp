@@ -83,10 +83,16 @@ App::App(const AppOptions& o) : options_(o) {
     if (SDL_InitSubSystem(SDL_INIT_VIDEO) == 0) {
         sdl_ = true;
         if (want_window) {
-            // No SDL_WINDOW_OPENGL: frames come from OSMesa and are uploaded to a texture.
+            // No OpenGL on SDL's side at all: frames come from OSMesa and are copied into the
+            // window by SDL's software renderer. An SDL OpenGL renderer (SDL's default choice)
+            // loads the system libGL/GLX driver into the process next to libOSMesa and crashes
+            // in it on the first present (seen under Xvfb); the window framebuffer must not
+            // be GL-backed either.
+            SDL_SetHint(SDL_HINT_RENDER_DRIVER, "software");
+            SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
             SDL_Window* w = SDL_CreateWindow("MATRVO Sandbox", SDL_WINDOWPOS_CENTERED,
                                              SDL_WINDOWPOS_CENTERED, o.width, o.height, 0);
-            SDL_Renderer* r = w ? SDL_CreateRenderer(w, -1, 0) : nullptr;
+            SDL_Renderer* r = w ? SDL_CreateRenderer(w, -1, SDL_RENDERER_SOFTWARE) : nullptr;
             SDL_Texture* t = r ? SDL_CreateTexture(r, SDL_PIXELFORMAT_ABGR8888,
                                                    SDL_TEXTUREACCESS_STREAMING, o.width, o.height)
                                : nullptr;
