@@ -326,14 +326,14 @@ int App::play(const Session& session, std::ostream& log) {
     return failures;
 }
 
-void App::run_window(const std::optional<std::filesystem::path>& record) {
+void App::run_window(const std::optional<std::filesystem::path>& record, long max_frames) {
     if (!window_) return;
     SessionRecorder rec;
     std::vector<InputEvent> queue;
     const auto start = Clock::now();
     int shots = 0;
     bool quit = false;
-    while (!quit) {
+    for (long n = 0; !quit && (max_frames < 0 || n < max_frames); ++n) {
         SDL_Event ev;
         while (SDL_PollEvent(&ev)) {
             InputEvent e;

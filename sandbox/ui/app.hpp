@@ -49,8 +49,9 @@ public:
     // Plays a session script through the UI. Returns the number of failed steps (saves that
     // failed); messages go to `log`.
     int play(const Session& session, std::ostream& log);
-    // Live loop in the SDL window until it is closed; records input if `record` is set.
-    void run_window(const std::optional<std::filesystem::path>& record);
+    // Live loop in the SDL window until it is closed, or after `max_frames` frames if >= 0 (for
+    // demos and the window test); records input if `record` is set.
+    void run_window(const std::optional<std::filesystem::path>& record, long max_frames = -1);
     bool has_window() const { return window_ != nullptr; }
 
     // Pixels of the last frame, top row first, RGBA.

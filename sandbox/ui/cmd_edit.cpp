@@ -1,4 +1,5 @@
-// `sandbox edit SCENARIO.json [--script SESSION.json] [--out DIR] [--record-session FILE]`:
+// `sandbox edit SCENARIO.json [--script SESSION.json] [--out DIR] [--record-session FILE]
+//  [--live-frames N]`:
 // the scenario editor. In a window when a display exists; otherwise off-screen, driven by the
 // session script (screenshots go to --out).
 #include <filesystem>
@@ -16,6 +17,7 @@ namespace {
 struct EditArgs {
     std::string scenario, script, out = ".", record, size = "1280x720";
     int threads = 1;
+    long live_frames = -1;  // < 0: until the window is closed
     bool headless = false;
 };
 
@@ -39,9 +41,10 @@ int run_edit(const EditArgs& a) {
     int failures = 0;
     if (session) failures = app.play(*session, std::cout);
     if (app.has_window()) {
-        std::cout << "editor window open (F12: screenshot into " << a.out << ")\n";
+        std::cout << "editor window open (F12: screenshot into " << a.out << ")" << std::endl;
         app.run_window(a.record.empty() ? std::nullopt
-                                        : std::optional<std::filesystem::path>(a.record));
+                                        : std::optional<std::filesystem::path>(a.record),
+                       a.live_frames);
         if (!a.record.empty()) std::cout << "recorded session " << a.record << "\n";
     } else {
         if (!a.record.empty())
@@ -67,6 +70,9 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
     sub->add_option("--threads", args->threads, "Steering threads");
     sub->add_flag("--headless", args->headless, "Never open a window");
+    sub->add_option("--live-frames", args->live_frames,
+                    "Close the window after this many live frames (after the script)")
+        ->check(CLI::NonNegativeNumber);
     sub->callback([args] { matrvo::cli::exit_code() = run_edit(*args); });
 });
 
