@@ -68,7 +68,7 @@ BoundaryPoint nearest_boundary_point(const CircleHullView& hull, const Vec2& p) 
     }
     for (int k = 0; k < hull.size; ++k) {
         const Circle& c = hull.circle[k];
-        const Vec2& n_in = hull.normal[(k + hull.size - 1) % hull.size];
+        const Vec2& n_in = hull.normal[k == 0 ? hull.size - 1 : k - 1];
         const Vec2& n_out = hull.normal[k];
         // Arc of circle k: the nearest point lies along p - c when that direction is one of the
         // circle's own outward normals; otherwise an arc end, which is also a segment end.
@@ -82,7 +82,7 @@ BoundaryPoint nearest_boundary_point(const CircleHullView& hull, const Vec2& p) 
             consider(best, p, c.c + c.r * dir, dir);
         }
         // Tangent segment from circle k to circle k+1.
-        const Circle& c2 = hull.circle[(k + 1) % hull.size];
+        const Circle& c2 = hull.circle[k + 1 == hull.size ? 0 : k + 1];
         const Vec2 a = c.c + c.r * n_out;
         const Vec2 b = c2.c + c2.r * n_out;
         const Vec2 ab = b - a;

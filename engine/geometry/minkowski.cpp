@@ -118,7 +118,48 @@ void tuple_minkowski_difference(const Circle& b0, const Circle& b1, const Circle
     TupleHull hb, ha;
     tuple_hull(b0, b1, hb);
     tuple_hull(a0, a1, ha);
-    difference(hb.view(), ha.view(), out);
+    tuple_hull_difference(hb, ha, out);
+}
+
+void tuple_hull_difference(const TupleHull& b, const TupleHull& a, TupleSum& out) {
+    if (b.size() != 2 || a.size() != 2) {
+        difference(b.view(), a.view(), out);
+        return;
+    }
+    out.clear();
+    // As in merge(): angles measured from B's incoming normal of circle 0, B's edges at tb and 4.
+    const Vec2& ref = b.normal(1);
+    const Vec2 ma0 = -a.normal(0), ma1 = -a.normal(1);
+    const double tb = ccw_pseudo_angle(ref, b.normal(0));
+    double t0 = ccw_pseudo_angle(ref, ma0), t1 = ccw_pseudo_angle(ref, ma1);
+    // An edge of -A on ref (within the tie) is the last one, merged with B's edge at 4.
+    if (t0 < kTie) t0 = 4.0;
+    if (t1 < kTie) t1 = 4.0;
+    // -A's circle 0 owns the normals from ma1 to ma0: if ma0 comes first after ref, ref is in
+    // circle 0's interval.
+    const int i0 = t0 <= t1 ? 0 : 1;
+    const double ta[2] = {i0 == 0 ? t0 : t1, i0 == 0 ? t1 : t0};
+    const double tbs[2] = {tb, 4.0};
+    int jb = 0, ia = 0;
+    while (jb < 2 || ia < 2) {
+        const double vb = jb < 2 ? tbs[jb] : std::numeric_limits<double>::infinity();
+        const double va = ia < 2 ? ta[ia] : std::numeric_limits<double>::infinity();
+        const Circle& cb = b.circle(jb & 1);
+        const int ka = (i0 + ia) & 1;
+        const Circle& ca = a.circle(ka);
+        const Circle c{cb.c - ca.c, cb.r + ca.r};
+        if (vb <= va + kTie && va <= vb + kTie) {
+            out.push(c, b.normal(jb & 1));
+            ++jb;
+            ++ia;
+        } else if (vb < va) {
+            out.push(c, b.normal(jb & 1));
+            ++jb;
+        } else {
+            out.push(c, ka == 0 ? ma0 : ma1);
+            ++ia;
+        }
+    }
 }
 
 }  // namespace matrvo

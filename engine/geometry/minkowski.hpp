@@ -16,4 +16,9 @@ bool minkowski_difference(const CircleHullView& b, const CircleHullView& a, Circ
 void tuple_minkowski_difference(const Circle& b0, const Circle& b1, const Circle& a0,
                                 const Circle& a1, TupleSum& out);
 
+// The same from tuple hulls already built (e.g. moved into the world frame once per agent per
+// step, so that the tangent normals are not recomputed per pair). Specialised merge of two normal
+// pairs: three pseudo-angles, no search. Same result as minkowski_difference up to rounding.
+void tuple_hull_difference(const TupleHull& b, const TupleHull& a, TupleSum& out);
+
 }  // namespace matrvo

@@ -17,6 +17,9 @@ ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_v
         k.tuple_c0.push_back(c0);
         k.tuple_c1.push_back(c1);
         k.tuple_bound.push_back(tuple_bounding_disc(c0, c1));
+        TupleHull h;
+        tuple_hull(c0, c1, h);
+        k.tuple_hull.push_back(h);
     }
     k.ellipse_polygon = circumscribed_polygon(m.ellipse, ellipse_vertices);
     k.width = WidthTable(m.ctmat);

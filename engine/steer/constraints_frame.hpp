@@ -25,6 +25,7 @@ struct ShapeKind {
     Circle bound;
     std::vector<Circle> tuple_c0, tuple_c1;  // CTMAT tuples as circle pairs (i == j: twice)
     std::vector<Circle> tuple_bound;         // disc containing each tuple
+    std::vector<TupleHull> tuple_hull;       // each tuple with its tangent normals (shape frame)
     Polygon ellipse_polygon;                 // circumscribed polygon of the ellipse (obstacles)
     WidthTable width;                        // width of the tuples' hull by direction (fit)
 };
@@ -51,6 +52,9 @@ struct ConstraintFrame {
     std::span<const std::uint32_t> tuple_begin;  // world tuples of agent i: [begin[i], begin[i+1])
     // World-frame tuples (all agents, concatenated).
     std::span<const Circle> t0, t1, tbound;
+    // The same tuples as hulls with world-frame tangent normals (may be empty: then the
+    // builders fall back to t0, t1).
+    std::span<const TupleHull> thull;
     std::span<const ShapeKind> kinds;
     // ERVO: table for kinds (ka, kb) at ervo[ka * kinds.size() + kb].
     std::span<const std::unique_ptr<ErvoTable>> ervo;

@@ -130,6 +130,7 @@ struct Simulation::Impl {
     std::vector<Circle> d_bound;
     std::vector<std::uint32_t> d_kind, d_tuple_begin;
     std::vector<Circle> t0, t1, tbound;
+    std::vector<TupleHull> thull;  // tangent normals rotated once per agent, not per pair
     std::vector<std::uint32_t> d_neigh;       // max_neighbours per agent
     std::vector<std::uint32_t> d_neigh_count;
     NeighbourGrid grid;
@@ -258,6 +259,7 @@ struct Simulation::Impl {
         t0.resize(tuples);
         t1.resize(tuples);
         tbound.resize(tuples);
+        thull.resize(tuples);
         for (std::size_t i = 0; i < n; ++i) {
             AgentSlot& s = slots[dense_slot[i]];
             const ShapeKind& k = kinds[s.kind];
@@ -283,6 +285,8 @@ struct Simulation::Impl {
                 t0[b] = Circle{rotate(k.tuple_c0[t].c, cs, sn) + s.pos, k.tuple_c0[t].r};
                 t1[b] = Circle{rotate(k.tuple_c1[t].c, cs, sn) + s.pos, k.tuple_c1[t].r};
                 tbound[b] = Circle{rotate(k.tuple_bound[t].c, cs, sn) + s.pos, k.tuple_bound[t].r};
+                thull[b] = k.tuple_hull[t];
+                thull[b].transform(cs, sn, s.pos);
             }
         }
         const auto k = static_cast<std::size_t>(params.max_neighbours);
@@ -307,6 +311,7 @@ struct Simulation::Impl {
         f.t0 = t0;
         f.t1 = t1;
         f.tbound = tbound;
+        f.thull = thull;
         f.kinds = kinds;
         f.ervo = ervo;
         f.edges = edges;

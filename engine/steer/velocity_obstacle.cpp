@@ -83,7 +83,7 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
         const Vec2 d = p - c.c;
         // The ownership test needs only signs, so the square root is taken for owners only.
         const bool owned = m.size == 1 ||
-                           in_normal_interval(d, m.normal[(k + m.size - 1) % m.size], m.normal[k]);
+                           in_normal_interval(d, m.normal[k == 0 ? m.size - 1 : k - 1], m.normal[k]);
         if (owned) {
             const double len = d.norm();
             if (len > 0.0) {
@@ -94,7 +94,7 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
         if (m.size == 1) break;
         const Vec2& n = m.normal[k];
         if (c.c.dot(n) + c.r >= 0.0) continue;  // segment not visible from the origin
-        const Circle& c2 = m.circle[(k + 1) % m.size];
+        const Circle& c2 = m.circle[k + 1 == m.size ? 0 : k + 1];
         const Vec2 a = c.c + c.r * n;
         const Vec2 ab = c2.c + c2.r * n - a;
         const double l2 = ab.squaredNorm();
@@ -152,6 +152,12 @@ HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle
                                 const Circle& b1, const VoQuery& q) {
     TupleSum m;
     tuple_minkowski_difference(b0, b1, a0, a1, m);
+    return hull_half_plane(m.view(), q);
+}
+
+HalfPlane tuple_hull_pair_half_plane(const TupleHull& a, const TupleHull& b, const VoQuery& q) {
+    TupleSum m;
+    tuple_hull_difference(b, a, m);
     return hull_half_plane(m.view(), q);
 }
 

@@ -41,6 +41,9 @@ HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& 
 // tuple passes the same circle twice.
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
                                 const Circle& b1, const VoQuery& q);
+// The same from tuple hulls already in the world frame (tuple_hull, then moved once per agent per
+// step): the per-pair work is the sum and the VO only.
+HalfPlane tuple_hull_pair_half_plane(const TupleHull& a, const TupleHull& b, const VoQuery& q);
 // Any M = B (+) (-A) already built (ERVO tables, larger hulls).
 HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q);
 // A static obstacle edge p-q against tuple A: full responsibility, obstacle at rest; tau is the

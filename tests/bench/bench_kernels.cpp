@@ -78,6 +78,48 @@ void BM_TupleMinkowskiOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_TupleMinkowskiOnly);
 
+// As the simulation runs it: tuple hulls moved into the world frame once per agent per step
+// (outside the timing), the pair kernel is the 2 x 2 sum and the VO.
+struct HullCase {
+    TupleHull a, b;
+    Vec2 va, vb;
+};
+
+std::vector<HullCase> hull_cases() {
+    std::vector<HullCase> hs;
+    for (const PairCase& c : pair_cases()) {
+        HullCase h;
+        tuple_hull(c.a0, c.a1, h.a);
+        tuple_hull(c.b0, c.b1, h.b);
+        h.va = c.va;
+        h.vb = c.vb;
+        hs.push_back(h);
+    }
+    return hs;
+}
+
+void BM_TupleHullPairHalfPlane(benchmark::State& state) {
+    const auto hs = hull_cases();
+    size_t i = 0;
+    for (auto _ : state) {
+        const HullCase& h = hs[i++ % hs.size()];
+        benchmark::DoNotOptimize(tuple_hull_pair_half_plane(h.a, h.b, {h.va, h.vb, 5.0, 0.1, 0.5}));
+    }
+}
+BENCHMARK(BM_TupleHullPairHalfPlane);
+
+void BM_TupleHullDifferenceOnly(benchmark::State& state) {
+    const auto hs = hull_cases();
+    size_t i = 0;
+    TupleSum m;
+    for (auto _ : state) {
+        const HullCase& h = hs[i++ % hs.size()];
+        tuple_hull_difference(h.b, h.a, m);
+        benchmark::DoNotOptimize(m);
+    }
+}
+BENCHMARK(BM_TupleHullDifferenceOnly);
+
 void BM_EllipsePairHalfPlane(benchmark::State& state) {
     const auto cs = pair_cases();
     // A sedan-like and a van-like ellipse; the table is built once, outside the timing.

@@ -78,6 +78,53 @@ TEST(Minkowski, TupleFastPathMatchesBruteForce) {
     }
 }
 
+// The specialised two-by-two merge against the general merge: the same circles and normals in
+// the same order, bit for bit, unless two of the four edge normals are within the tie tolerance
+// (then only the support function must agree, as the zero-length edges may fall differently).
+TEST(Minkowski, TupleHullDifferenceMatchesGeneralMerge) {
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI);
+    int exact = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        auto b = random_circles(rng, 2, trial % 4 == 0);
+        auto a = random_circles(rng, 2, trial % 6 == 0);
+        if (trial % 17 == 0) b[1] = b[0];
+        if (trial % 19 == 0) a[1] = a[0];
+        if (trial % 5 == 0) {  // A a rotated / reflected copy of B: parallel edges
+            const double t = trial % 10 == 0 ? M_PI : ang(rng);
+            const Vec2 o(ang(rng), ang(rng));
+            for (int k = 0; k < 2; ++k) a[k] = {rotate(b[k].c, std::cos(t), std::sin(t)) + o, b[k].r};
+        }
+        if (trial % 11 == 0) a[1].r = a[0].r + (a[1].c - a[0].c).norm() * (1 - 1e-13);  // nearly nested
+        TupleHull hb, ha;
+        tuple_hull(b[0], b[1], hb);
+        tuple_hull(a[0], a[1], ha);
+        TupleSum fast;
+        CircleHull general;
+        tuple_hull_difference(hb, ha, fast);
+        ASSERT_TRUE(minkowski_difference(hb.view(), ha.view(), general));
+        bool near_tie = false;
+        std::vector<Vec2> ns;
+        for (int k = 0; k < hb.size(); ++k) ns.push_back(hb.normal(k));
+        for (int k = 0; k < ha.size(); ++k) ns.push_back(-ha.normal(k));
+        for (size_t i = 0; i < ns.size(); ++i)
+            for (size_t j = i + 1; j < ns.size(); ++j)
+                near_tie = near_tie || (ns[i] - ns[j]).norm() < 1e-9;
+        if (hb.size() == 1 || ha.size() == 1) near_tie = false;  // no merge at all
+        if (!near_tie) {
+            ASSERT_EQ(fast.size(), general.size()) << trial;
+            for (int k = 0; k < fast.size(); ++k) {
+                ASSERT_EQ(fast.circle(k).c, general.circle(k).c) << trial;
+                ASSERT_EQ(fast.circle(k).r, general.circle(k).r) << trial;
+                ASSERT_EQ(fast.normal(k), general.normal(k)) << trial;
+            }
+            ++exact;
+        }
+        expect_valid_sum(fast, b, a, trial);
+    }
+    EXPECT_GT(exact, 15000);
+}
+
 TEST(Minkowski, ContainsPointDifferences) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(0.0, 1.0);

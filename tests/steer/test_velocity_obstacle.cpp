@@ -124,6 +124,49 @@ TEST(VelocityObstacle, NearestPointMatchesBruteForce) {
     EXPECT_GT(outside, 200);
 }
 
+// The per-step path (tuple hulls built in the shape frame, moved to the world once, sum by the
+// two-by-two merge) against the general path (hulls built from the world circles, general merge)
+// on random poses, overlapping pairs included.
+TEST(VelocityObstacle, WorldTupleHullPathMatchesGeneralPath) {
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), off(-8, 8), vel(-3, 3);
+    int overlapping = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        Circle la[2] = {random_circle(rng, 1.0), random_circle(rng, 1.0)};
+        Circle lb[2] = {random_circle(rng, 1.0), random_circle(rng, 1.0)};
+        if (trial % 9 == 0) la[1] = la[0];
+        if (trial % 13 == 0) lb[1] = lb[0];
+        const double ha = ang(rng), hb = ang(rng);
+        const Vec2 pa(off(rng), off(rng)), pb = trial % 4 == 0 ? pa + Vec2(off(rng), off(rng)) / 8.0
+                                                                : Vec2(off(rng), off(rng));
+        TupleHull a, b;
+        tuple_hull(la[0], la[1], a);
+        tuple_hull(lb[0], lb[1], b);
+        a.transform(std::cos(ha), std::sin(ha), pa);
+        b.transform(std::cos(hb), std::sin(hb), pb);
+        Circle wa[2], wb[2];
+        for (int k = 0; k < 2; ++k) {
+            wa[k] = {rotate(la[k].c, std::cos(ha), std::sin(ha)) + pa, la[k].r};
+            wb[k] = {rotate(lb[k].c, std::cos(hb), std::sin(hb)) + pb, lb[k].r};
+        }
+        const VoQuery q{Vec2(vel(rng), vel(rng)), Vec2(vel(rng), vel(rng)), 3.0, 0.1, 0.5};
+        TupleHull ga, gb;
+        tuple_hull(wa[0], wa[1], ga);
+        tuple_hull(wb[0], wb[1], gb);
+        CircleHull m;
+        ASSERT_TRUE(minkowski_difference(gb.view(), ga.view(), m));
+        const HalfPlane general = hull_half_plane(m.view(), q);
+        const HalfPlane fast = tuple_hull_pair_half_plane(a, b, q);
+        const HalfPlane recomputed = tuple_pair_half_plane(wa[0], wa[1], wb[0], wb[1], q);
+        for (const HalfPlane* h : {&fast, &recomputed}) {
+            ASSERT_NEAR((h->point - general.point).norm(), 0.0, 1e-11) << trial;
+            ASSERT_NEAR((h->direction - general.direction).norm(), 0.0, 1e-11) << trial;
+        }
+        overlapping += signed_distance(m.view(), Vec2::Zero()) < 0.0;
+    }
+    EXPECT_GT(overlapping, 500);
+}
+
 TEST(VelocityObstacle, HalfPlanesAreReciprocallySafe) {
     // For any v_A' in A's half-plane and v_B' in B's, v_A' - v_B' is outside the open VO.
     std::mt19937 rng(23);
