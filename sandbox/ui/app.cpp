@@ -183,7 +183,8 @@ FrameTiming App::frame(const std::vector<InputEvent>& events) {
     const auto t2 = Clock::now();
     ui_->render(ImGui::GetDrawData(), options_.width, options_.height);
     glFinish();
-    t.ui_ms = ms_since(t2) + std::chrono::duration<double, std::milli>(t1 - t0).count();
+    t.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    t.ui_ms = ms_since(t2) + t.build_ms;
     ++frames_;
     if (window_) present();
     t.total_ms = ms_since(t0);

@@ -36,6 +36,7 @@ struct AppOptions {
 struct FrameTiming {
     double scene_ms = 0.0;  // scene renderer, including glFinish
     double ui_ms = 0.0;     // ImGui build + draw
+    double build_ms = 0.0;  // of which the editor's frame: widgets, input, simulation steps
     double total_ms = 0.0;
 };
 

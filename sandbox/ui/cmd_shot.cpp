@@ -1,6 +1,7 @@
 // `sandbox shot SCENARIO.json --out FILE.png [--step N] [--size WxH]`: one picture of a scenario
 // (after N simulation steps), rendered off-screen with the editor's panels.
 #include <filesystem>
+#include <ctime>
 #include <iostream>
 
 #include "command.hpp"
@@ -69,12 +70,22 @@ int run_shot(const ShotArgs& a) {
     apply_layers(a.layers, app.editor().layers());
     for (int i = 0; i < a.steps; ++i) app.editor().step_once();
     app.frame();  // panels computed once with the final state, then drawn
-    double scene = 0, total = 0;
+    // Process CPU time (every llvmpipe thread included): steadier than wall time on a busy machine.
+    const auto cpu_ms = [] {
+        timespec ts{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+    };
+    const double cpu0 = cpu_ms();
+    double scene = 0, total = 0, build = 0, ui = 0;
     for (int i = 0; i < a.repeat; ++i) {
         const ui::FrameTiming t = app.frame();
         scene += t.scene_ms;
         total += t.total_ms;
+        build += t.build_ms;
+        ui += t.ui_ms;
     }
+    const double cpu = (cpu_ms() - cpu0) / std::max(1, a.repeat);
     try {
         app.screenshot(out);
     } catch (const std::runtime_error& e) {
@@ -84,7 +95,9 @@ int run_shot(const ShotArgs& a) {
     std::cout << "wrote " << out.string() << " (" << w << "x" << h << ", " << st.agents
               << " agents, t = " << st.time << " s)\n"
               << "frame: " << total / a.repeat << " ms (scene " << scene / a.repeat
-              << " ms) mean of " << a.repeat << "\n";
+              << " ms, panels " << ui / a.repeat << " ms of which building "
+              << build / a.repeat << " ms) mean of " << a.repeat << "; process CPU " << cpu
+              << " ms per frame\n";
     return 0;
 }
 
