@@ -369,6 +369,11 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
                     }
                     e.kind = ev.type == SDL_KEYDOWN ? InputKind::key_down : InputKind::key_up;
                     e.key = ev.key.keysym.scancode;
+                    // The modifiers of this event: SDL_GetModState() is the state after every
+                    // queued event, so a quick Ctrl+S would arrive without its Ctrl.
+                    e.ctrl = ev.key.keysym.mod & KMOD_CTRL;
+                    e.shift = ev.key.keysym.mod & KMOD_SHIFT;
+                    e.alt = ev.key.keysym.mod & KMOD_ALT;
                     break;
                 case SDL_TEXTINPUT:
                     e.kind = InputKind::text;
@@ -378,14 +383,16 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
             }
             queue.push_back(e);
         }
-        // ImGui 1.86 samples button state once per frame: apply events up to the first button
-        // change, keep the rest for the next frame, so that fast clicks are not lost.
+        // ImGui 1.86 samples button and key state once per frame: apply events up to the first
+        // button or key change, keep the rest for the next frame, so that fast clicks and key
+        // taps (down and up in one poll) are not lost.
         std::vector<InputEvent> now;
         std::size_t used = 0;
         for (; used < queue.size(); ++used) {
             now.push_back(queue[used]);
             const auto k = queue[used].kind;
-            if (k == InputKind::mouse_down || k == InputKind::mouse_up) {
+            if (k == InputKind::mouse_down || k == InputKind::mouse_up || k == InputKind::key_down ||
+                k == InputKind::key_up) {
                 ++used;
                 break;
             }
