@@ -19,14 +19,20 @@ struct Legs {
     double left_len, right_len; // distance from the origin to the tangent points
 };
 
+// kSize > 0: the hull has exactly kSize circles (loops unrolled for the small sums of the hot
+// path); 0: any size.
+template <int kSize>
 bool cone_legs(const CircleHullView& m, Legs& legs) {
+    const int size = kSize > 0 ? kSize : m.size;
     // Unnormalised tangent directions (length |c|^2) are compared by the sign of their cross
     // product; only the two winners are normalised.
     Vec2 left_raw = Vec2::Zero(), right_raw = Vec2::Zero();
     double left_d2 = 1.0, right_d2 = 1.0;
-    for (int k = 0; k < m.size; ++k) {
+    double scale = 0.0;  // an upper bound of |c| + r suffices for the verification's tolerance
+    for (int k = 0; k < size; ++k) {
         const Vec2& c = m.circle[k].c;
         const double r = m.circle[k].r;
+        scale = std::max(scale, std::abs(c.x()) + std::abs(c.y()) + r);
         const double d2 = c.squaredNorm();
         const double l2 = d2 - r * r;
         if (!(l2 > 0.0)) return false;  // the origin is inside circle k
@@ -44,16 +50,16 @@ bool cone_legs(const CircleHullView& m, Legs& legs) {
             legs.right_len = len;
         }
     }
-    legs.left_dir = left_raw / left_d2;
-    legs.right_dir = right_raw / right_d2;
+    legs.left_dir = left_raw * (1.0 / left_d2);  // one division per leg, not per component
+    legs.right_dir = right_raw * (1.0 / right_d2);
     // Verify: every circle lies right of the left leg and left of the right leg, and the cone is
     // narrower than pi. This fails whenever the origin is inside M (no line through it separates).
-    double scale = 0.0;  // an upper bound of |c| + r suffices for a tolerance
-    for (int k = 0; k < m.size; ++k)
-        scale = std::max(scale, std::abs(m.circle[k].c.x()) + std::abs(m.circle[k].c.y()) + m.circle[k].r);
     const double tol = 1e-12 * scale;
     const Vec2 nl = perp(legs.left_dir), nr = -perp(legs.right_dir);
-    if (m.support(nl) > tol || m.support(nr) > tol) return false;
+    for (int k = 0; k < size; ++k) {
+        const Circle& c = m.circle[k];
+        if (c.c.dot(nl) + c.r > tol || c.c.dot(nr) + c.r > tol) return false;
+    }
     return cross(legs.right_dir, legs.left_dir) > 0.0;
 }
 
@@ -69,7 +75,9 @@ inline void take(Best& b, const Vec2& p, const Vec2& q, const Vec2& n) {
 }
 
 // Nearest point of the boundary of tau VO = union over s >= 1 of s M to p (all in M's scale).
+template <int kSize>
 Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
+    const int size = kSize > 0 ? kSize : m.size;
     Best best;
     // Legs: rays from the tangent points outward.
     const double sl = std::max(p.dot(legs.left_dir), legs.left_len);
@@ -78,23 +86,26 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
     take(best, p, sr * legs.right_dir, -perp(legs.right_dir));
     // Front face: the visible boundary of M (outward normal n with h(n) < 0). An arc's visible
     // part ends at a tangent point (a leg's start) or at a segment end, both candidates already.
-    for (int k = 0; k < m.size; ++k) {
+    for (int k = 0; k < size; ++k) {
         const Circle& c = m.circle[k];
         const Vec2 d = p - c.c;
-        // The ownership test needs only signs, so the square root is taken for owners only.
-        const bool owned = m.size == 1 ||
-                           in_normal_interval(d, m.normal[k == 0 ? m.size - 1 : k - 1], m.normal[k]);
+        // The arc point c + r d / |d| is visible only if c . d < -r |d|, so c . d < 0 first
+        // (cheap, and it rejects the back half of M); the ownership test needs only signs, so
+        // the square root is taken for candidates only.
+        const bool owned = c.c.dot(d) < 0.0 &&
+                           (size == 1 || in_normal_interval(d, m.normal[k == 0 ? size - 1 : k - 1],
+                                                              m.normal[k]));
         if (owned) {
             const double len = d.norm();
             if (len > 0.0) {
-                const Vec2 dir = d / len;
+                const Vec2 dir = d * (1.0 / len);
                 if (c.c.dot(dir) + c.r < 0.0) take(best, p, c.c + c.r * dir, dir);
             }
         }
-        if (m.size == 1) break;
+        if (size == 1) break;
         const Vec2& n = m.normal[k];
         if (c.c.dot(n) + c.r >= 0.0) continue;  // segment not visible from the origin
-        const Circle& c2 = m.circle[k + 1 == m.size ? 0 : k + 1];
+        const Circle& c2 = m.circle[k + 1 == size ? 0 : k + 1];
         const Vec2 a = c.c + c.r * n;
         const Vec2 ab = c2.c + c2.r * n - a;
         const double l2 = ab.squaredNorm();
@@ -110,7 +121,15 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     VoNearest r;
     Legs legs{};
     if (m.size == 0) return r;
-    if (!cone_legs(m, legs)) {
+    bool outside = false;
+    switch (m.size) {
+        case 1: outside = cone_legs<1>(m, legs); break;
+        case 2: outside = cone_legs<2>(m, legs); break;
+        case 3: outside = cone_legs<3>(m, legs); break;
+        case 4: outside = cone_legs<4>(m, legs); break;
+        default: outside = cone_legs<0>(m, legs); break;
+    }
+    if (!outside) {
         // Already overlapping (0 in M): as ORCA, leave M / dt, i.e. separate within one step.
         r.overlapping = true;
         const BoundaryPoint b = nearest_boundary_point(m, v * dt);
@@ -121,7 +140,14 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     }
     // Work in M's scale: tau VO is the union of s M for s >= 1, and v maps to v tau.
     const Vec2 p = v * tau;
-    const Best b = nearest_on_cone(m, legs, p);
+    Best b;
+    switch (m.size) {
+        case 1: b = nearest_on_cone<1>(m, legs, p); break;
+        case 2: b = nearest_on_cone<2>(m, legs, p); break;
+        case 3: b = nearest_on_cone<3>(m, legs, p); break;
+        case 4: b = nearest_on_cone<4>(m, legs, p); break;
+        default: b = nearest_on_cone<0>(m, legs, p); break;
+    }
     r.u = b.q / tau - v;
     r.normal = b.n;
     r.inside = (p - b.q).dot(b.n) <= 0.0;
