@@ -204,8 +204,10 @@ Circle tuple_bounding_disc(const Circle& c0, const Circle& c1) {
 }
 
 bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed, double tau) {
-    const double gap = (bound_b.c - bound_a.c).norm() - bound_a.r - bound_b.r;
-    return !(gap > max_relative_speed * tau);
+    // gap = |d| - r_a - r_b > s tau  <=>  |d|^2 > (r_a + r_b + s tau)^2 (both sides >= 0): no
+    // square root on this per-pair test.
+    const double reach = bound_a.r + bound_b.r + max_relative_speed * tau;
+    return !((bound_b.c - bound_a.c).squaredNorm() > reach * reach);
 }
 
 }  // namespace matrvo
