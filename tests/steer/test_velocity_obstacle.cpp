@@ -159,8 +159,8 @@ TEST(VelocityObstacle, WorldTupleHullPathMatchesGeneralPath) {
         const HalfPlane fast = tuple_hull_pair_half_plane(a, b, q);
         const HalfPlane recomputed = tuple_pair_half_plane(wa[0], wa[1], wb[0], wb[1], q);
         for (const HalfPlane* h : {&fast, &recomputed}) {
-            ASSERT_NEAR((h->point - general.point).norm(), 0.0, 1e-11) << trial;
-            ASSERT_NEAR((h->direction - general.direction).norm(), 0.0, 1e-11) << trial;
+            ASSERT_NEAR((h->point - general.point).norm(), 0.0, 1e-12) << trial;
+            ASSERT_NEAR((h->direction - general.direction).norm(), 0.0, 1e-12) << trial;
         }
         overlapping += signed_distance(m.view(), Vec2::Zero()) < 0.0;
     }
