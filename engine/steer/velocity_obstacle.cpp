@@ -84,6 +84,12 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
     take(best, p, sl * legs.left_dir, perp(legs.left_dir));
     const double sr = std::max(p.dot(legs.right_dir), legs.right_len);
     take(best, p, sr * legs.right_dir, -perp(legs.right_dir));
+    // p beyond a leg's line (the VO lies on the other side: h(n_leg) <= 0) and past its tangent
+    // point: the foot on that leg is the nearest point of the whole convex VO, so no front-face
+    // candidate can be closer. Common for neighbours passing beside each other.
+    if ((cross(legs.left_dir, p) > 0.0 && p.dot(legs.left_dir) >= legs.left_len) ||
+        (cross(p, legs.right_dir) > 0.0 && p.dot(legs.right_dir) >= legs.right_len))
+        return best;
     // Front face: the visible boundary of M (outward normal n with h(n) < 0). An arc's visible
     // part ends at a tangent point (a leg's start) or at a segment end, both candidates already.
     for (int k = 0; k < size; ++k) {
