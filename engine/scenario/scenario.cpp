@@ -223,13 +223,14 @@ json generator_json(const Generator& g) {
 
 std::shared_ptr<const ShapeModel> find_shape(const std::string& name,
                                              const std::vector<std::filesystem::path>& dirs,
-                                             const std::string& file, const std::string& where) {
+                                             const std::string& file, const std::string& where,
+                                             const CtmatOptions& ctmat) {
     std::string looked;
     for (const auto& d : dirs) {
         const auto p = d / (name + ".json");
         std::error_code ec;
         if (std::filesystem::is_regular_file(p, ec))
-            return std::make_shared<const ShapeModel>(make_shape_model(load_shape_file(p)));
+            return std::make_shared<const ShapeModel>(make_shape_model(load_shape_file(p), ctmat));
         looked += (looked.empty() ? "" : ", ") + d.string();
     }
     throw InputError(file, where, "unknown shape '" + name + "' (looked in: " + looked + ")");
@@ -316,12 +317,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (j.contains("params")) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
-                                       "time_step"});
+                                       "time_step", "max_tuples"});
         s.tau = r.positive(p, "tau", "/params", s.tau);
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
         s.neighbour_dist = r.positive(p, "neighbour_dist", "/params", s.neighbour_dist);
         s.max_neighbours = r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0);
         s.time_step = r.positive(p, "time_step", "/params", s.time_step);
+        s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
@@ -370,6 +372,7 @@ std::string scenario_to_json(const Scenario& s) {
                    {"neighbour_dist", s.neighbour_dist},
                    {"max_neighbours", s.max_neighbours},
                    {"time_step", s.time_step}};
+    if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;
     if (s.max_steps > 0) j["max_steps"] = s.max_steps;
@@ -408,10 +411,12 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
     dirs.push_back(dir / ".." / "shapes");
     dirs.push_back(dir / "shapes");
     if (!fallback_shapes_dir.empty()) dirs.push_back(fallback_shapes_dir);
+    CtmatOptions ctmat;
+    ctmat.max_tuples = s.max_tuples;
 
     std::vector<std::string> where;  // JSON path of every expanded agent, for messages
     auto need = [&](const std::string& name, const std::string& path) {
-        if (!out.shapes.count(name)) out.shapes[name] = find_shape(name, dirs, f, path);
+        if (!out.shapes.count(name)) out.shapes[name] = find_shape(name, dirs, f, path, ctmat);
     };
     for (std::size_t i = 0; i < s.agents.size(); ++i) {
         const std::string path = "/agents/" + std::to_string(i);

@@ -87,6 +87,7 @@ struct Scenario {
     double neighbour_dist = 10.0;
     int max_neighbours = 10;
     double time_step = 0.1;
+    int max_tuples = 0;  // CTMAT tuple cap per shape (CtmatOptions::max_tuples); 0: no cap
     std::uint64_t seed = 1;
     double duration = 60.0;  // s; steps = ceil(duration / time_step) unless max_steps > 0
     int max_steps = 0;

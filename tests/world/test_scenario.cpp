@@ -130,6 +130,22 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
     expect_error("{", "/", "invalid JSON");
 }
 
+TEST(Scenario, MaxTuplesCapsEveryShapeAndRoundTrips) {
+    const std::string body = with_agents(kAgent0, R"("params": {"max_tuples": 2}, )");
+    const LoadedScenario capped = load_scenario(write("capped.json", body), kShapes);
+    const LoadedScenario full = load_scenario(write("full.json", with_agents(kAgent0)), kShapes);
+    EXPECT_EQ(capped.scenario.max_tuples, 2);
+    const auto& sedan_capped = *capped.shapes.at("sedan");
+    const auto& sedan_full = *full.shapes.at("sedan");
+    EXPECT_LE(sedan_capped.ctmat.tuples.size(), 2u);
+    EXPECT_GT(sedan_full.ctmat.tuples.size(), 2u);  // the shipped sedan has more without a cap
+    const fs::path saved = tmp_dir() / "capped_saved.json";
+    save_scenario(capped.scenario, saved);
+    EXPECT_EQ(load_scenario(saved, kShapes).scenario, capped.scenario);
+    expect_error(with_agents(kAgent0, R"("params": {"max_tuples": -1}, )"), "/params/max_tuples",
+                 "");
+}
+
 TEST(Scenario, SaveNeverDestroysTheOldFile) {
     Scenario s;
     s.name = "x";
