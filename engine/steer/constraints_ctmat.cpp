@@ -7,12 +7,7 @@ namespace matrvo {
 
 void ctmat_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
                        std::vector<HalfPlane>& out) {
-    VoQuery q;
-    q.v_a = f.vel[a];
-    q.v_b = f.vel[b];
-    q.tau = f.tau;
-    q.dt = f.dt;
-    q.share = responsibility_share(f.responsibility[a], f.responsibility[b]);
+    const VoQuery q = agent_vo_query(f, a, b);
     const double vmax = max_relative_speed(f, a, b);
     const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
     const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];

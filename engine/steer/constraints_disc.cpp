@@ -13,12 +13,7 @@ Circle world_disc(const ConstraintFrame& f, std::uint32_t a) {
 
 void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
                       std::vector<HalfPlane>& out) {
-    VoQuery q;
-    q.v_a = f.vel[a];
-    q.v_b = f.vel[b];
-    q.tau = f.tau;
-    q.dt = f.dt;
-    q.share = responsibility_share(f.responsibility[a], f.responsibility[b]);
+    const VoQuery q = agent_vo_query(f, a, b);
     out.push_back(disc_pair_half_plane(world_disc(f, a), world_disc(f, b), q));
 }
 

@@ -13,12 +13,7 @@ void ellipse_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_
     const std::size_t nk = f.kinds.size();
     const ErvoTable& table = *f.ervo[f.kind[a] * nk + f.kind[b]];
     table.lookup(f.pos[a], f.heading[a], f.pos[b], f.heading[b], s.hull);
-    VoQuery q;
-    q.v_a = f.vel[a];
-    q.v_b = f.vel[b];
-    q.tau = f.tau;
-    q.dt = f.dt;
-    q.share = responsibility_share(f.responsibility[a], f.responsibility[b]);
+    const VoQuery q = agent_vo_query(f, a, b);
     out.push_back(hull_half_plane(s.hull.view(), q));
 }
 

@@ -11,6 +11,7 @@
 #include "shape/shape_model.hpp"
 #include "shape/width_table.hpp"
 #include "steer/half_plane.hpp"
+#include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
 
@@ -72,6 +73,10 @@ struct ConstraintScratch {
 // Upper bound of the relative speed of a and b over the horizon (new velocities are bounded by
 // the max speeds; the current ones may exceed them after set_state).
 double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b);
+
+// The velocity-obstacle query of agent a against neighbour b: current velocities, the agents'
+// horizon, the time step for the collision case, and a's share of the avoidance effort.
+VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b);
 
 // Agent lines of a against neighbour b, appended to `out`, one builder per representation.
 void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
