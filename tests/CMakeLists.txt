@@ -2,7 +2,7 @@ include(GoogleTest)
 # One test executable per layer: tests/<layer>/*.cpp -> test_<layer>.
 set(MATRVO_TEST_DEFS MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}"
     MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}" MATRVO_SANDBOX_EXE="$<TARGET_FILE:sandbox>"
-    MATRVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    MATRVO_TEST_TMP_BASE="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 function(matrvo_test layer)
@@ -13,7 +13,9 @@ function(matrvo_test layer)
   add_executable(test_${layer} ${srcs})
   target_link_libraries(test_${layer} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock matrvo_warnings)
   target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_${layer} PRIVATE ${MATRVO_TEST_DEFS})
+  # A scratch directory per test (tests/test_tmp.hpp), since ctest runs tests in parallel.
+  target_compile_definitions(test_${layer} PRIVATE ${MATRVO_TEST_DEFS} "MATRVO_TEST_TMP=matrvo_test_tmp()")
+  target_compile_options(test_${layer} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.hpp)
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
