@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "scenario/generators.hpp"
 #include "shape/shape_file.hpp"
@@ -481,26 +482,7 @@ LoadedScenario load_scenario(const std::filesystem::path& file,
 }
 
 void save_scenario(const Scenario& s, const std::filesystem::path& file) {
-    const std::string text = scenario_to_json(s);
-    auto tmp = file;
-    tmp += ".tmp-save";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(file.string(), "", "cannot write (directory not writable?)");
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw InputError(file.string(), "", "write failed");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw InputError(file.string(), "", "cannot replace the file: " + ec.message());
-    }
+    write_file_atomically(file, scenario_to_json(s), ".tmp-save");
 }
 
 }  // namespace matrvo

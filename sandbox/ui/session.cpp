@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 
 namespace matrvo::ui {
@@ -199,28 +200,11 @@ void SessionRecorder::add_screenshot(const std::string& name, double time) {
 }
 
 void SessionRecorder::save(const std::filesystem::path& file) const {
-    std::filesystem::path tmp = file;
-    tmp += ".tmp-record";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(file.string(), "", "cannot write session (directory not writable?)");
-        out << "{\"events\": [\n";
-        for (std::size_t i = 0; i < events_.size(); ++i)
-            out << "  " << events_[i] << (i + 1 < events_.size() ? ",\n" : "\n");
-        out << "]}\n";
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw InputError(file.string(), "", "write failed");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw InputError(file.string(), "", "cannot replace the file: " + ec.message());
-    }
+    std::string text = "{\"events\": [\n";
+    for (std::size_t i = 0; i < events_.size(); ++i)
+        text += "  " + events_[i] + (i + 1 < events_.size() ? ",\n" : "\n");
+    text += "]}\n";
+    write_file_atomically(file, text, ".tmp-record");
 }
 
 }  // namespace matrvo::ui
