@@ -3,17 +3,21 @@
 #include <algorithm>
 
 #include "geometry/ellipse_polygon.hpp"
+#include "shape/ctmat_margin.hpp"
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
 
-ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices) {
+ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices,
+                          double ctmat_margin) {
     ShapeKind k;
     const ShapeModel& m = *model;
     k.model = std::move(model);
-    for (const TupleIndex& t : m.ctmat.tuples) {
-        const Circle& c0 = m.ctmat.circles[static_cast<std::size_t>(t.i)];
-        const Circle& c1 = m.ctmat.circles[static_cast<std::size_t>(t.j)];
+    k.margin = ctmat_margin;
+    k.steer_ctmat = inflated(m.ctmat, ctmat_margin);
+    for (const TupleIndex& t : k.steer_ctmat.tuples) {
+        const Circle& c0 = k.steer_ctmat.circles[static_cast<std::size_t>(t.i)];
+        const Circle& c1 = k.steer_ctmat.circles[static_cast<std::size_t>(t.j)];
         k.tuple_c0.push_back(c0);
         k.tuple_c1.push_back(c1);
         k.tuple_bound.push_back(tuple_bounding_disc(c0, c1));
@@ -22,7 +26,7 @@ ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_v
         k.tuple_hull.push_back(h);
     }
     k.ellipse_polygon = circumscribed_polygon(m.ellipse, ellipse_vertices);
-    k.width = WidthTable(m.ctmat);
+    k.width = WidthTable(k.steer_ctmat);
     // One extent for every method: the disc around the minimum enclosing disc's centre that
     // contains every representation, so the neighbour sets are identical across methods.
     const Vec2 c = m.disc.c;

@@ -20,6 +20,10 @@ class ErvoTable;
 // What the engine derives once from a ShapeModel, shared by all agents of that shape.
 struct ShapeKind {
     std::shared_ptr<const ShapeModel> model;
+    double margin = 0.0;  // SimParams::ctmat_margin the steering tuples were built with
+    // The model's CTMAT with every radius grown by margin: what matrvo, matrvo-pre and the fit
+    // heading policy steer with. (The model's own CTMAT is the one audits judge.)
+    Ctmat steer_ctmat;
     // A disc containing the outline and every proxy (disc, ellipse polygon, tuples), centred on
     // the minimum enclosing disc: the extent used for neighbour distances and skip tests, the
     // same for every method so that all methods see the same neighbours.
@@ -31,7 +35,8 @@ struct ShapeKind {
     WidthTable width;                        // width of the tuples' hull by direction (fit)
 };
 
-ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices);
+ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices,
+                          double ctmat_margin);
 
 // An obstacle edge p -> q (a segment, radius 0) with its bounding disc.
 struct ObstacleEdge {

@@ -61,6 +61,8 @@ void check_params(const SimParams& p) {
         bad("neighbour_dist must be >= 0");
     if (p.max_neighbours < 0) bad("max_neighbours must be >= 0");
     if (p.threads < 1) bad("threads must be >= 1");
+    if (!(p.ctmat_margin >= 0) || !std::isfinite(p.ctmat_margin)) bad("ctmat_margin must be >= 0");
+    if (p.horizon_backoff < 0) bad("horizon_backoff must be >= 0");
 }
 
 // Persistent state of one agent slot.
@@ -94,7 +96,8 @@ struct WorkerScratch {
     FrameFitScratch fit;
     std::vector<std::uint32_t> fit_neighbours;
     std::vector<double> fit_turn_rates;
-    std::size_t neighbour_count = 0, line_count = 0, infeasible = 0;  // counters of the current step
+    // Counters of the current step.
+    std::size_t neighbour_count = 0, line_count = 0, shortened = 0, infeasible = 0;
 };
 
 }  // namespace
@@ -163,9 +166,17 @@ struct Simulation::Impl {
         auto it = kind_of.find(m.get());
         if (it != kind_of.end()) return it->second;
         const auto k = static_cast<std::uint32_t>(kinds.size());
-        kinds.push_back(make_shape_kind(m, kEllipseVertices));
+        kinds.push_back(make_shape_kind(m, kEllipseVertices, params.ctmat_margin));
         kind_of.emplace(m.get(), k);
         return k;
+    }
+
+    // The steering tuples depend on SimParams::ctmat_margin: rebuild every kind (and the
+    // matrvo-pre tables built from them) when it changes. ERVO tables use the bare ellipses.
+    void rebuild_kinds() {
+        for (ShapeKind& k : kinds) k = make_shape_kind(k.model, kEllipseVertices, params.ctmat_margin);
+        tuple_table.reset();
+        tuple_table_kinds = 0;
     }
 
     void ensure_threads() {
@@ -195,7 +206,7 @@ struct Simulation::Impl {
         if (params.method != Method::matrvo_pre) return;
         if (!tuple_table) tuple_table = std::make_unique<MinkowskiTable>();
         for (; tuple_table_kinds < kinds.size(); ++tuple_table_kinds)
-            tuple_table->add_shape(kinds[tuple_table_kinds].model->ctmat);
+            tuple_table->add_shape(kinds[tuple_table_kinds].steer_ctmat);
     }
 
     void rebuild_edges() {
@@ -410,6 +421,20 @@ struct Simulation::Impl {
         return v2;
     }
 
+    // See SimParams::horizon_backoff. The agents' horizon is halved (the obstacle horizon is
+    // kept); when every shorter horizon is infeasible too, the answer is the least-penetration
+    // point of the shortest one. n_obst is updated to the lines left in w.lines.
+    Vec2 solve_with_shorter_horizons(const ConstraintFrame& f, std::uint32_t a, double dt,
+                                     Vec2 v, std::size_t& n_obst, WorkerScratch& w) {
+        ConstraintFrame g = f;
+        for (int h = 0; h < params.horizon_backoff && !w.lp.feasible && g.tau > dt; ++h) {
+            g.tau = std::max(dt, 0.5 * g.tau);
+            n_obst = build_lines(g, a, w);
+            v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
+        }
+        return v;
+    }
+
     void compute(double dt) {
         ensure_threads();
         ensure_ervo_tables();
@@ -419,13 +444,17 @@ struct Simulation::Impl {
         const ConstraintFrame f = frame(dt);
         const std::size_t n = dense_slot.size();
         // Per-worker counters, summed after the join (no shared writes in the loop).
-        for (WorkerScratch& w : scratch) w.neighbour_count = w.line_count = w.infeasible = 0;
+        for (WorkerScratch& w : scratch) w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
         pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
             WorkerScratch& w = scratch[wi];
             for (std::size_t i = begin; i < end; ++i) {
                 const auto a = static_cast<std::uint32_t>(i);
-                const std::size_t n_obst = build_lines(f, a, w);
+                std::size_t n_obst = build_lines(f, a, w);
                 Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
+                if (!w.lp.feasible && params.horizon_backoff > 0) {
+                    ++w.shortened;
+                    v = solve_with_shorter_horizons(f, a, dt, v, n_obst, w);
+                }
                 if (params.sidestep) v = sidestep(a, v, n_obst, w);
                 d_new_vel[a] = v;
                 d_new_heading[a] = heading_after(f, a, v, dt, w);
@@ -440,6 +469,7 @@ struct Simulation::Impl {
             stats.neighbour_pairs += w.neighbour_count;
             stats.half_planes += w.line_count;
             stats.infeasible += w.infeasible;
+            stats.shortened += w.shortened;
         }
         computed_epoch = epoch;
         for (std::size_t i = 0; i < n; ++i) {
@@ -459,7 +489,10 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 const SimParams& Simulation::params() const { return impl_->params; }
 void Simulation::set_params(const SimParams& params) {
     check_params(params);
-    impl_->params = params;
+    Impl& m = *impl_;
+    const bool margin_changed = params.ctmat_margin != m.params.ctmat_margin;
+    m.params = params;
+    if (margin_changed) m.rebuild_kinds();
 }
 
 AgentId Simulation::add_agent(const AgentDef& def) {

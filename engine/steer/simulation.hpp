@@ -53,6 +53,17 @@ struct SimParams {
     // from its nearest neighbour (to its right when exactly aligned). The constraints are
     // unchanged, so collision avoidance is unaffected; set false for the plain behaviour.
     bool sidestep = true;
+    // Clearance (m) added to the radius of every CTMAT circle when matrvo and matrvo-pre steer
+    // (and when the fit heading policy measures widths and checks turns). A CTMAT fits its outline
+    // to within millimetres, so without it the least-penetration fallback of a crowded step turns
+    // straight into outline contact; discs and ellipses carry that slack by construction. Audits
+    // always judge the bare CTMAT. 0 gives the paper's plain representation.
+    double ctmat_margin = 0.1;
+    // When an agent's program is infeasible, re-solve with the horizon halved, up to this many
+    // times (never below the time step), before the least-penetration fallback: a velocity that
+    // is collision-free over a shorter horizon is preferred to one that penetrates the longer one
+    // (Theorem 2 then holds for the shorter horizon). 0 gives ORCA's plain fallback.
+    int horizon_backoff = 3;
 };
 
 // Counters of the last compute_velocities call (cheap; for tests and benchmarks).
@@ -60,6 +71,7 @@ struct StepStats {
     std::size_t agents = 0;
     std::size_t neighbour_pairs = 0;   // sum over agents of neighbours kept
     std::size_t half_planes = 0;       // agent + obstacle lines handed to the LP
+    std::size_t shortened = 0;         // agents infeasible at the full horizon (horizon_backoff)
     std::size_t infeasible = 0;        // agents that needed the least-penetration fallback
 };
 

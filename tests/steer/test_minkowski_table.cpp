@@ -13,6 +13,7 @@
 #include "geometry/swept_tuple.hpp"
 #include "shape/shape_file.hpp"
 #include "steer/simulation.hpp"
+#include "steer/velocity_obstacle.hpp"
 #include "test_simulation_util.hpp"
 
 namespace matrvo {
@@ -263,6 +264,47 @@ TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
         // Signed offset of the lines' points across the exact line.
         EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.1);
     }
+}
+
+}  // namespace
+}  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// A looked-up entry is a valid circle hull: the VO half-plane from its stored normals equals the
+// one from the same circles with their hull rebuilt from scratch.
+TEST(MinkowskiTable, LookedUpNormalsAreTheHullsOwn) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), up(-8, 8), uv(-2, 2);
+    const ShapeModel& sedan = *test::shape("sedan");
+    const ShapeModel& bus = *test::shape("bus");
+    MinkowskiTable table;
+    table.add_shape(sedan.ctmat);
+    table.add_shape(bus.ctmat);
+    int checked = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        const int sa = trial % 2, sb = (trial / 2) % 2;
+        const Ctmat& ca = sa ? bus.ctmat : sedan.ctmat;
+        const Ctmat& cb = sb ? bus.ctmat : sedan.ctmat;
+        const int ta = static_cast<int>(rng() % ca.tuples.size());
+        const int tb = static_cast<int>(rng() % cb.tuples.size());
+        const double ha = ang(rng), hb = ang(rng);
+        const Vec2 pos(up(rng), up(rng));
+        TableHull h;
+        table.lookup(table.kind(sa, ta), ha, table.kind(sb, tb), hb, pos, h);
+        CircleHull rebuilt;
+        ASSERT_TRUE(circle_hull(h.circles(), rebuilt));
+        VoQuery q;
+        q.v_a = Vec2(uv(rng), uv(rng));
+        q.v_b = Vec2(uv(rng), uv(rng));
+        const HalfPlane x = hull_half_plane(h.view(), q);
+        const HalfPlane y = hull_half_plane(rebuilt.view(), q);
+        EXPECT_NEAR(x.direction.dot(y.direction), 1.0, 1e-6) << "trial " << trial;
+        EXPECT_NEAR(cross(y.direction, x.point - y.point), 0.0, 1e-6) << "trial " << trial;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2000);
 }
 
 }  // namespace
