@@ -27,7 +27,8 @@ ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k,
     a.shape = g.shapes[static_cast<std::size_t>(k) % g.shapes.size()];
     a.position = p;
     a.goal = goal;
-    a.heading = heading_toward(p, goal);
+    a.via = g.via;
+    a.heading = heading_toward(p, a.via.empty() ? goal : a.via.front());
     a.params = g.params ? *g.params : defaults;
     return a;
 }

@@ -50,6 +50,12 @@ struct Reader {
         if (!(v > 0.0)) fail(path + "/" + key, "must be > 0");
         return v;
     }
+    double non_negative(const json& obj, const char* key, const std::string& path,
+                        double dflt) const {
+        const double v = number(obj, key, path, dflt);
+        if (!(v >= 0.0)) fail(path + "/" + key, "must be >= 0");
+        return v;
+    }
     int integer(const json& obj, const char* key, const std::string& path, int dflt, int lo) const {
         if (!obj.contains(key)) return dflt;
         const json& j = obj[key];
@@ -101,15 +107,27 @@ AgentParams parse_params(const Reader& r, const json& j, const std::string& path
 #define MATRVO_PARAM_KEYS "max_speed", "pref_speed", "responsibility", "goal_radius", \
                           "max_turn_rate", "heading_policy"
 
+std::vector<Vec2> parse_via(const Reader& r, const json& j, const std::string& path) {
+    std::vector<Vec2> out;
+    if (!j.contains("via")) return out;
+    const json& v = j["via"];
+    if (!v.is_array()) r.fail(path + "/via", "expected a list of [x, y]");
+    for (std::size_t i = 0; i < v.size(); ++i)
+        out.push_back(r.vec2(v[i], path + "/via/" + std::to_string(i)));
+    return out;
+}
+
 ScenarioAgent parse_agent(const Reader& r, const json& j, const std::string& path,
                           const AgentParams& defaults) {
-    r.expect_object(j, path, {"shape", "position", "heading", "goal", MATRVO_PARAM_KEYS});
+    r.expect_object(j, path, {"shape", "position", "heading", "goal", "via", MATRVO_PARAM_KEYS});
     ScenarioAgent a;
     if (!j.contains("shape")) r.fail(path + "/shape", "missing");
     a.shape = r.string(j, "shape", path, "");
     a.position = r.vec2(j, "position", path);
     a.heading = r.number(j, "heading", path, 0.0);
     if (j.contains("goal") && !j["goal"].is_null()) a.goal = r.vec2(j["goal"], path + "/goal");
+    a.via = parse_via(r, j, path);
+    if (!a.via.empty() && !a.goal) r.fail(path + "/via", "waypoints need a goal");
     a.params = parse_params(r, j, path, defaults);
     return a;
 }
@@ -131,14 +149,14 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
     Generator g;
     const std::string type = r.string(j, "type", path, "");
     if (type == "ring") {
-        r.expect_object(j, path, {"type", "shapes", "count", "center", "radius", "params"});
+        r.expect_object(j, path, {"type", "shapes", "count", "center", "radius", "params", "via"});
         g.kind = GeneratorKind::ring;
         g.count = r.integer(j, "count", path, 0, 1);
         g.center = r.vec2(j, "center", path, Vec2::Zero());
         g.radius = r.positive(j, "radius", path, 0.0);
     } else if (type == "two_streams") {
         r.expect_object(j, path,
-                        {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params"});
+                        {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params", "via"});
         g.kind = GeneratorKind::two_streams;
         g.count = r.integer(j, "count", path, 0, 2);
         g.center = r.vec2(j, "center", path, Vec2::Zero());
@@ -148,7 +166,7 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
     } else if (type == "lattice") {
         r.expect_object(j, path,
                         {"type", "shapes", "rows", "cols", "origin", "spacing", "goal_offset",
-                         "params"});
+                         "params", "via"});
         g.kind = GeneratorKind::lattice;
         g.rows = r.integer(j, "rows", path, 0, 1);
         g.cols = r.integer(j, "cols", path, 0, 1);
@@ -156,7 +174,7 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
         g.spacing = r.positive(j, "spacing", path, 0.0);
         g.goal_offset = r.vec2(j, "goal_offset", path);
     } else if (type == "box") {
-        r.expect_object(j, path, {"type", "shapes", "count", "min", "max", "goal_min", "params"});
+        r.expect_object(j, path, {"type", "shapes", "count", "min", "max", "goal_min", "params", "via"});
         g.kind = GeneratorKind::box;
         g.count = r.integer(j, "count", path, 0, 1);
         g.min = r.vec2(j, "min", path);
@@ -169,6 +187,7 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
                                    "' (expected ring, two_streams, lattice, box)");
     }
     g.shapes = parse_shapes(r, j, path);
+    g.via = parse_via(r, j, path);
     if (g.kind != GeneratorKind::lattice && !j.contains("count")) r.fail(path + "/count", "missing");
     return g;
 }
@@ -196,6 +215,12 @@ json params_json(const AgentParams& p) {
                 {"heading_policy", std::string(heading_policy_name(p.heading_policy))}};
 }
 
+json via_json(const std::vector<Vec2>& via) {
+    json v = json::array();
+    for (const Vec2& p : via) v.push_back(to_json(p));
+    return v;
+}
+
 json generator_json(const Generator& g) {
     json j{{"type", std::string(generator_kind_name(g.kind))}, {"shapes", g.shapes}};
     switch (g.kind) {
@@ -217,6 +242,7 @@ json generator_json(const Generator& g) {
             break;
     }
     if (g.params) j["params"] = params_json(*g.params);
+    if (!g.via.empty()) j["via"] = via_json(g.via);
     return j;
 }
 
@@ -318,13 +344,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (j.contains("params")) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
-                                       "time_step", "max_tuples"});
+                                       "time_step", "max_tuples", "ctmat_margin",
+                                       "horizon_backoff", "via_radius"});
         s.tau = r.positive(p, "tau", "/params", s.tau);
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
         s.neighbour_dist = r.positive(p, "neighbour_dist", "/params", s.neighbour_dist);
         s.max_neighbours = r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0);
         s.time_step = r.positive(p, "time_step", "/params", s.time_step);
         s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0);
+        s.ctmat_margin = r.non_negative(p, "ctmat_margin", "/params", s.ctmat_margin);
+        s.horizon_backoff = r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0);
+        s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
@@ -372,7 +402,10 @@ std::string scenario_to_json(const Scenario& s) {
                    {"tau_obstacle", s.tau_obstacle},
                    {"neighbour_dist", s.neighbour_dist},
                    {"max_neighbours", s.max_neighbours},
-                   {"time_step", s.time_step}};
+                   {"time_step", s.time_step},
+                   {"ctmat_margin", s.ctmat_margin},
+                   {"horizon_backoff", s.horizon_backoff},
+                   {"via_radius", s.via_radius}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;
@@ -385,6 +418,7 @@ std::string scenario_to_json(const Scenario& s) {
         ja["position"] = to_json(a.position);
         ja["heading"] = a.heading;
         ja["goal"] = a.goal ? to_json(*a.goal) : json(nullptr);
+        if (!a.via.empty()) ja["via"] = via_json(a.via);
         j["agents"].push_back(std::move(ja));
     }
     if (!s.generators.empty()) {
@@ -459,6 +493,10 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
                                  "agent starts inside obstacle " + std::to_string(k));
             if (a.goal && point_in_polygon(out.scenario.obstacles[k].vertices, *a.goal))
                 throw InputError(f, where[i] + "/goal", "goal inside obstacle " + std::to_string(k));
+            for (std::size_t v = 0; v < a.via.size(); ++v)
+                if (point_in_polygon(out.scenario.obstacles[k].vertices, a.via[v]))
+                    throw InputError(f, where[i] + "/via/" + std::to_string(v),
+                                     "waypoint inside obstacle " + std::to_string(k));
         }
     }
     for (std::size_t i = 0; i < out.agents.size(); ++i)

@@ -37,6 +37,9 @@ struct ScenarioAgent {
     Vec2 position = Vec2::Zero();
     double heading = 0.0;
     std::optional<Vec2> goal;
+    // Waypoints visited in order before the goal (a door, a junction): the agent steers to
+    // via[0], then via[1], ... each counting as passed within Scenario::via_radius, then to goal.
+    std::vector<Vec2> via;
     AgentParams params;
     bool operator==(const ScenarioAgent&) const = default;
 };
@@ -69,6 +72,7 @@ struct Generator {
     Vec2 max = Vec2::Zero();
     Vec2 goal_min = Vec2::Zero();
     std::optional<AgentParams> params;  // none: the scenario's agent_defaults
+    std::vector<Vec2> via;              // waypoints of every generated agent (ScenarioAgent::via)
     bool operator==(const Generator&) const = default;
 };
 
@@ -88,6 +92,9 @@ struct Scenario {
     int max_neighbours = 10;
     double time_step = 0.1;
     int max_tuples = 0;  // CTMAT tuple cap per shape (CtmatOptions::max_tuples); 0: no cap
+    double ctmat_margin = 0.1;  // m, SimParams::ctmat_margin
+    int horizon_backoff = 3;    // SimParams::horizon_backoff
+    double via_radius = 1.0;    // m, a waypoint counts as passed within this distance
     std::uint64_t seed = 1;
     double duration = 60.0;  // s; steps = ceil(duration / time_step) unless max_steps > 0
     int max_steps = 0;

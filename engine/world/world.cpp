@@ -18,6 +18,9 @@ struct World::Box2D {
 
 namespace {
 
+// Route nodes sit this much further out than the shape's reach from obstacle corners (m).
+constexpr double kRouteMargin = 0.3;
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDefaultDensity = 100.0;  // kg/m^2 when a shape gives no mass
 
@@ -60,7 +63,7 @@ AgentDef make_def(const ScenarioAgent& a, std::shared_ptr<const ShapeModel> shap
     d.shape = std::move(shape);
     d.position = a.position;
     d.heading = a.heading;
-    d.goal = a.goal;
+    d.goal = a.via.empty() ? a.goal : std::optional<Vec2>(a.via.front());
     d.goal_radius = a.params.goal_radius;
     d.max_speed = a.params.max_speed;
     d.pref_speed = a.params.pref_speed;
@@ -80,6 +83,8 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
     p.tau_obstacle = scenario_.tau_obstacle;
     p.neighbour_dist = scenario_.neighbour_dist;
     p.max_neighbours = scenario_.max_neighbours;
+    p.ctmat_margin = scenario_.ctmat_margin;
+    p.horizon_backoff = scenario_.horizon_backoff;
     p.threads = std::max(1, options.threads);
     sim_ = std::make_unique<Simulation>(p);
 
@@ -92,6 +97,7 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
         ag.shape = sc.shapes.at(a.shape);
         ag.local = pieces.at(a.shape);
         ag.goal = a.goal;
+        ag.via = a.via;
         ag.goal_radius = a.params.goal_radius;
         ag.id = sim_->add_agent(make_def(a, ag.shape));
         b2BodyDef bd;
@@ -123,11 +129,26 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
         obstacle_centre_.push_back(0.5 * (lo + hi));
         obstacle_reach_.push_back(0.5 * (hi - lo).norm());
     }
+    // One route planner per shape, its nodes a little more than the shape's reach outside the
+    // obstacle corners (only when there are obstacles to route around).
+    if (!scenario_.obstacles.empty()) {
+        std::vector<Polygon> polys;
+        for (const Obstacle& o : scenario_.obstacles) polys.push_back(o.vertices);
+        for (Agent& a : agents_) {
+            auto it = planners_.find(a.shape.get());
+            if (it == planners_.end()) {
+                const double clearance = a.shape->disc.r + a.shape->disc.c.norm() + kRouteMargin;
+                it = planners_.emplace(a.shape.get(), RoutePlanner(polys, clearance)).first;
+            }
+            a.planner = &it->second;
+        }
+    }
     placed_.resize(agents_.size());
     centres_.resize(agents_.size());
     stats_.arrival_time.assign(agents_.size(), -1.0);
     refresh_poses();
     update_arrivals();
+    update_steering_goals();
 }
 
 World::~World() = default;
@@ -200,6 +221,24 @@ void World::step() {
     refresh_poses();
     count_contacts();
     update_arrivals();
+    update_steering_goals();
+}
+
+void World::update_steering_goals() {
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        Agent& a = agents_[i];
+        const Vec2 pos = pose(i).position;
+        if (a.next_via < a.via.size() && (pos - a.via[a.next_via]).norm() <= scenario_.via_radius)
+            ++a.next_via;
+        std::optional<Vec2> target = a.next_via < a.via.size()
+                                         ? std::optional<Vec2>(a.via[a.next_via])
+                                         : a.goal;
+        if (target && a.planner) target = a.planner->next(pos, *target, route_scratch_);
+        if (target != a.steer_goal) {
+            a.steer_goal = target;
+            sim_->set_goal(a.id, target);
+        }
+    }
 }
 
 void World::count_contacts() {

@@ -7,6 +7,7 @@
 // Box2D's contact response resolves any real contact. Collisions are counted with the exact
 // outlines (exact_contact.hpp), never with Box2D's 2 cm skin.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
 #include <span>
@@ -17,6 +18,7 @@
 #include "steer/simulation.hpp"
 #include "world/broad_phase.hpp"
 #include "world/exact_contact.hpp"
+#include "world/route_planner.hpp"
 
 namespace matrvo {
 
@@ -83,13 +85,20 @@ private:
         AgentId id;
         std::shared_ptr<const ShapeModel> shape;
         std::shared_ptr<const std::vector<Polygon>> local;
-        std::optional<Vec2> goal;
+        std::optional<Vec2> goal;          // the final goal (at_goal)
+        std::vector<Vec2> via;             // waypoints before it (ScenarioAgent::via)
+        std::size_t next_via = 0;          // the steering goal is via[next_via] while < size
+        std::optional<Vec2> steer_goal;    // what the steering was last given
+        const RoutePlanner* planner = nullptr;  // none without obstacles
         double goal_radius = 0.5;
         void* body = nullptr;  // b2Body*, kept opaque so that Box2D stays out of this header
     };
     void refresh_poses();
     void count_contacts();
     void update_arrivals();
+    // The goal the steering heads for: the next waypoint or the goal, or on the way there the
+    // next corner of the route around obstacles.
+    void update_steering_goals();
 
     Scenario scenario_;
     WorldOptions options_;
@@ -98,6 +107,8 @@ private:
     std::unique_ptr<Simulation> sim_;
     std::vector<Agent> agents_;
     std::vector<std::vector<Polygon>> placed_;
+    std::map<const ShapeModel*, RoutePlanner> planners_;
+    std::vector<int> route_scratch_;
     std::vector<std::vector<Polygon>> obstacle_pieces_;
     std::vector<Vec2> obstacle_centre_;
     std::vector<double> obstacle_reach_;

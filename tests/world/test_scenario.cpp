@@ -126,8 +126,46 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
     expect_error(R"({"name": "t", "generators": [{"type": "ring", "shapes": ["sedan"], "count": 10,
                    "radius": 3}]})",
                  "/generators/0 (agent 1)/position", "overlaps /generators/0 (agent 0)");
+    expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [20, 0],
+                                 "via": [[5, 0], [11, 1]]})", wall),
+                 "/agents/0/via/1", "waypoint inside obstacle 0");
+    expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "via": [[5, 0]]})"),
+                 "/agents/0/via", "waypoints need a goal");
+    expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [20, 0],
+                                 "via": [[5, "x"]]})"),
+                 "/agents/0/via/0/1", "expected a number");
+    expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [20, 0],
+                                 "via": 3})"),
+                 "/agents/0/via", "expected a list");
+    expect_error(with_agents(kAgent0, R"("params": {"ctmat_margin": -0.1}, )"),
+                 "/params/ctmat_margin", "must be >= 0");
+    expect_error(with_agents(kAgent0, R"("params": {"horizon_backoff": -1}, )"),
+                 "/params/horizon_backoff", "out of range");
+    expect_error(with_agents(kAgent0, R"("params": {"via_radius": 0}, )"), "/params/via_radius",
+                 "must be > 0");
     expect_error(R"({"name": "t"})", "/agents", "no agents");
     expect_error("{", "/", "invalid JSON");
+}
+
+TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
+    const std::string body = R"({"name": "t", "params": {"ctmat_margin": 0.25, "horizon_backoff": 1,
+        "via_radius": 2.5},
+        "agents": [{"shape": "sedan", "position": [0, 0], "goal": [40, 0], "via": [[10, 5], [20, -5]]}],
+        "generators": [{"type": "lattice", "shapes": ["pedestrian"], "rows": 1, "cols": 2,
+                        "origin": [0, 20], "spacing": 3, "goal_offset": [30, 0], "via": [[15, 25]]}]})";
+    const LoadedScenario sc = load_scenario(write("via.json", body), kShapes);
+    EXPECT_EQ(sc.scenario.ctmat_margin, 0.25);
+    EXPECT_EQ(sc.scenario.horizon_backoff, 1);
+    EXPECT_EQ(sc.scenario.via_radius, 2.5);
+    ASSERT_EQ(sc.agents.size(), 3u);
+    EXPECT_EQ(sc.agents[0].via, (std::vector<Vec2>{Vec2(10, 5), Vec2(20, -5)}));
+    EXPECT_EQ(sc.agents[1].via, (std::vector<Vec2>{Vec2(15, 25)}));
+    // Generated agents face their first waypoint.
+    const Vec2 d = Vec2(15, 25) - sc.agents[1].position;
+    EXPECT_NEAR(sc.agents[1].heading, std::atan2(d.y(), d.x()), 1e-12);
+    const fs::path saved = tmp_dir() / "via_saved.json";
+    save_scenario(sc.scenario, saved);
+    EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
 }
 
 TEST(Scenario, MaxTuplesCapsEveryShapeAndRoundTrips) {

@@ -148,3 +148,51 @@ TEST(Audit, ProxiesNeverMissAnExactPrediction) {
 
 }  // namespace
 }  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+LoadedScenario scenario_text(const std::string& name, const std::string& text) {
+    const fs::path p = tmp_dir() / name;
+    std::ofstream(p) << text;
+    return load_scenario(p, kShapes);
+}
+
+// A pedestrian whose goal lies straight behind a block: without routing it would press against
+// the block; with it, it walks round and arrives, never touching the block.
+TEST(World, AgentsRouteAroundObstaclesInTheirWay) {
+    const LoadedScenario sc = scenario_text("route.json", R"({"name": "route", "duration": 60,
+        "agents": [{"shape": "pedestrian", "position": [-10, 0], "goal": [10, 0]}],
+        "obstacles": [{"vertices": [[-2, -4], [2, -4], [2, 4], [-2, 4]]}]})");
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    double max_abs_y = 0.0;
+    for (int t = 0; t < sc.scenario.steps() && !w.at_goal(0); ++t) {
+        w.step();
+        max_abs_y = std::max(max_abs_y, std::abs(w.pose(0).position.y()));
+    }
+    EXPECT_TRUE(w.at_goal(0));
+    EXPECT_GT(max_abs_y, 4.0);  // went round a corner of the block
+    EXPECT_EQ(w.stats().obstacle_collision_ticks, 0u);
+}
+
+// Waypoints are visited in order before the goal.
+TEST(World, WaypointsAreVisitedInOrder) {
+    const LoadedScenario sc = scenario_text("via.json", R"({"name": "via", "duration": 80,
+        "params": {"via_radius": 0.8},
+        "agents": [{"shape": "pedestrian", "position": [0, 0], "goal": [0, 1],
+                    "via": [[8, 0], [8, 8]]}]})");
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    int first = -1, second = -1;
+    for (int t = 0; t < sc.scenario.steps() && !(second >= 0 && w.at_goal(0)); ++t) {
+        w.step();
+        const Vec2 p = w.pose(0).position;
+        if (first < 0 && (p - Vec2(8, 0)).norm() <= 0.8) first = t;
+        if (second < 0 && (p - Vec2(8, 8)).norm() <= 0.8) second = t;
+    }
+    ASSERT_GE(first, 0);
+    ASSERT_GT(second, first);
+    EXPECT_TRUE(w.at_goal(0));  // the goal, 1 m from the start, only after both waypoints
+}
+
+}  // namespace
+}  // namespace matrvo

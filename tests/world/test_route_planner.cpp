@@ -1,0 +1,122 @@
+// The visibility-graph route planner against known answers: a clear line goes straight, a
+// square in the way is passed at its corner nodes with the exact shortest length, a wall with a
+// door routes through the door, and an enclosed goal has no route.
+#include "world/route_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace matrvo {
+namespace {
+
+Polygon square(double cx, double cy, double h) {
+    return {Vec2(cx - h, cy - h), Vec2(cx + h, cy - h), Vec2(cx + h, cy + h), Vec2(cx - h, cy + h)};
+}
+
+TEST(RoutePlanner, ClearLineGoesStraight) {
+    const RoutePlanner rp({square(0, 5, 1)}, 0.5);
+    std::vector<int> s;
+    EXPECT_EQ(rp.next(Vec2(-5, 0), Vec2(5, 0), s), Vec2(5, 0));
+    EXPECT_DOUBLE_EQ(rp.route_length(Vec2(-5, 0), Vec2(5, 0)), 10.0);
+}
+
+TEST(RoutePlanner, CornerNodesSitAtTheClearanceFromBothEdges) {
+    const double c = 0.5;
+    const RoutePlanner rp({square(0, 0, 1)}, c);
+    ASSERT_EQ(rp.nodes().size(), 4u);
+    for (const Vec2& n : rp.nodes()) {
+        EXPECT_NEAR(std::abs(n.x()), 1.0 + c, 1e-12);
+        EXPECT_NEAR(std::abs(n.y()), 1.0 + c, 1e-12);
+    }
+}
+
+// Around the square [-1, 1]^2 from (-5, 0) to (5, 0): by symmetry the route touches the two
+// nodes (+-1.5, 1.5) (or their mirror images) and its length is known in closed form.
+TEST(RoutePlanner, SquareInTheWayKnownShortestRoute) {
+    const RoutePlanner rp({square(0, 0, 1)}, 0.5);
+    std::vector<int> s;
+    const Vec2 from(-5, 0), to(5, 0);
+    const Vec2 first = rp.next(from, to, s);
+    EXPECT_NEAR(first.x(), -1.5, 1e-12);
+    EXPECT_NEAR(std::abs(first.y()), 1.5, 1e-12);
+    const double expected = 2.0 * std::hypot(3.5, 1.5) + 3.0;
+    EXPECT_NEAR(rp.route_length(from, to), expected, 1e-9);
+    // Standing on the first node, the route goes on to the next one, not back.
+    const Vec2 second = rp.next(first, to, s);
+    EXPECT_NEAR(second.x(), 1.5, 1e-12);
+    EXPECT_NEAR(second.y(), first.y(), 1e-12);
+    // From the second node the goal is in sight.
+    EXPECT_EQ(rp.next(second, to, s), to);
+}
+
+// Every route the planner returns is made of visible legs, and is never longer than going
+// around any obstacle's bounding nodes by brute force would be: checked on random boxes.
+TEST(RoutePlanner, RandomRoutesHaveVisibleLegsAndBeatBruteForceDetours) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-10, 10);
+    for (int trial = 0; trial < 50; ++trial) {
+        std::vector<Polygon> obs;
+        for (int k = 0; k < 4; ++k) obs.push_back(square(u(rng), u(rng), 1.0));
+        const RoutePlanner rp(obs, 0.4);
+        Vec2 from(-15, u(rng)), to(15, u(rng));
+        std::vector<int> s;
+        double walked = 0.0;
+        Vec2 at = from;
+        for (int leg = 0; leg < 40 && at != to; ++leg) {
+            const Vec2 nxt = rp.next(at, to, s);
+            ASSERT_TRUE(rp.visible(at, nxt)) << "trial " << trial;
+            walked += (nxt - at).norm();
+            at = nxt;
+        }
+        ASSERT_EQ(at, to) << "trial " << trial;
+        const double len = rp.route_length(from, to);
+        EXPECT_NEAR(walked, len, 1e-9) << "trial " << trial;
+        EXPECT_GE(len, (to - from).norm() - 1e-9);
+        // Brute force over one or two intermediate nodes with visible legs.
+        double brute = rp.visible(from, to) ? (to - from).norm() : 1e300;
+        for (const Vec2& a : rp.nodes()) {
+            if (!rp.visible(from, a)) continue;
+            if (rp.visible(a, to)) brute = std::min(brute, (a - from).norm() + (to - a).norm());
+            for (const Vec2& b : rp.nodes())
+                if (rp.visible(a, b) && rp.visible(b, to))
+                    brute = std::min(brute, (a - from).norm() + (b - a).norm() + (to - b).norm());
+        }
+        EXPECT_LE(len, brute + 1e-9) << "trial " << trial;
+    }
+}
+
+TEST(RoutePlanner, WallWithDoorRoutesThroughTheDoor) {
+    // A wall at x in [-0.25, 0.25] with a 2 m door at y in (-1, 1).
+    const std::vector<Polygon> wall{{Vec2(-0.25, 1), Vec2(0.25, 1), Vec2(0.25, 25), Vec2(-0.25, 25)},
+                                    {Vec2(-0.25, -25), Vec2(0.25, -25), Vec2(0.25, -1),
+                                     Vec2(-0.25, -1)}};
+    const RoutePlanner rp(wall, 0.6);
+    std::vector<int> s;
+    const Vec2 from(-3, 12), to(3, 12);
+    const Vec2 first = rp.next(from, to, s);
+    EXPECT_LT(first.x(), -0.25);                   // a node in front of the door
+    EXPECT_GT(first.y(), 0.0);
+    EXPECT_LT(first.y(), 1.0);
+    EXPECT_LT(rp.route_length(from, to), 30.0);    // through the door, not round the wall ends
+}
+
+TEST(RoutePlanner, EnclosedGoalHasNoRoute) {
+    const std::vector<Polygon> ring{{Vec2(-3, -3), Vec2(3, -3), Vec2(3, -2), Vec2(-3, -2)},
+                                    {Vec2(2, -2), Vec2(3, -2), Vec2(3, 2), Vec2(2, 2)},
+                                    {Vec2(-3, 2), Vec2(3, 2), Vec2(3, 3), Vec2(-3, 3)},
+                                    {Vec2(-3, -2), Vec2(-2, -2), Vec2(-2, 2), Vec2(-3, 2)}};
+    const RoutePlanner rp(ring, 0.3);
+    std::vector<int> s;
+    EXPECT_LT(rp.route_length(Vec2(-8, 0), Vec2(0, 0)), 0.0);
+    EXPECT_EQ(rp.next(Vec2(-8, 0), Vec2(0, 0), s), Vec2(0, 0));  // no route: head straight
+}
+
+TEST(RoutePlanner, RejectsBadClearance) {
+    EXPECT_THROW(RoutePlanner({square(0, 0, 1)}, 0.0), std::invalid_argument);
+    EXPECT_THROW(RoutePlanner({square(0, 0, 1)}, std::nan("")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace matrvo
