@@ -41,15 +41,16 @@ TEST_P(ShippedScenario, MatrvoEveryAgentAtGoalWithoutExactCollision) {
 }
 
 // two_streams_500 is left out for CI time (500 agents; see docs/scenarios.md for its figures).
-// EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): in these dense
-// scenes matrvo's LP becomes infeasible (up to ~250 tuple-pair lines per agent) and the
-// least-penetration fallback lets CTMATs, then outlines, touch by a few centimetres; no overlap
-// follows a step where both agents' LPs were feasible (Theorem 2 holds). See docs/simulation.md,
-// "Known limitation: crowds". The assertions stay as the requirement states them.
-INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenario,
+INSTANTIATE_TEST_SUITE_P(World, ShippedScenario,
                          ::testing::Values("antipodal_sedan", "antipodal_bus", "antipodal_bicycle",
-                                           "antipodal_mixed", "four_square_160", "narrow_door_50",
-                                           "road_crossing"));
+                                           "antipodal_mixed", "narrow_door_50", "road_crossing"));
+
+// EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): no exact
+// collision, but 157 of 160 agents at their goals after 150 s (158 after 300 s). The last ones
+// are pushed by the crossing crowds into a side street and wedged between other agents against
+// a block corner; routing (world/route_planner.hpp) sends them the right way, but the local
+// jam does not dissolve. See docs/simulation.md, "Known limitation: crowds".
+INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenario, ::testing::Values("four_square_160"));
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
     // The 4.6 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m):
