@@ -1,11 +1,24 @@
 #include "steer/minkowski_table_lines.hpp"
 
+#include <tuple>
+
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
 
-void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table,
-                             std::uint32_t a, std::uint32_t b, std::vector<HalfPlane>& out) {
+namespace {
+
+// An order of the agents that both agents of a pair agree on and that does not depend on dense
+// indices, so results stay independent of insertion order (and of threads).
+bool precedes(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
+    return std::tie(f.pos[a].x(), f.pos[a].y(), f.heading[a], f.kind[a]) <
+           std::tie(f.pos[b].x(), f.pos[b].y(), f.heading[b], f.kind[b]);
+}
+
+}  // namespace
+
+void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,
+                             std::uint32_t b, std::vector<HalfPlane>& out) {
     const VoQuery q = agent_vo_query(f, a, b);
     const double vmax = max_relative_speed(f, a, b);
     const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
@@ -14,12 +27,26 @@ void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& tab
     const int ka0 = table.kind(static_cast<int>(f.kind[a]), 0);
     const int kb0 = table.kind(static_cast<int>(f.kind[b]), 0);
     const Vec2 rel = f.pos[b] - f.pos[a];
+    // ORCA's reciprocity (Theorem 2) needs a and b to avoid the same velocity obstacle, i.e. b's
+    // sum to be exactly -1 times a's. The entry for (a, b) sweeps b's tuple and the entry for
+    // (b, a) sweeps a's: two different over-approximations, whose half-planes can have normals
+    // far apart (other leg near the obstacle's axis), and then the pair's two halves of the
+    // avoidance do not add up. So the pair is looked up from the agent that precedes, and the
+    // other agent uses the point reflection of that sum (a half-turn keeps the hull order).
+    const bool flip = precedes(f, b, a);
     TableHull m;
     for (std::uint32_t i = a0; i < a1; ++i) {
         for (std::uint32_t j = b0; j < b1; ++j) {
             if (!single && !can_meet(f.tbound[i], f.tbound[j], vmax, f.tau)) continue;
-            table.lookup(ka0 + static_cast<int>(i - a0), f.heading[a], f.cs[a], f.sn[a],
-                         kb0 + static_cast<int>(j - b0), f.heading[b], f.cs[b], f.sn[b], rel, m);
+            const int ka = ka0 + static_cast<int>(i - a0), kb = kb0 + static_cast<int>(j - b0);
+            if (flip) {
+                table.lookup(kb, f.heading[b], f.cs[b], f.sn[b], ka, f.heading[a], f.cs[a], f.sn[a],
+                             -rel, m);
+                m.transform(-1.0, 0.0, Vec2::Zero());
+            } else {
+                table.lookup(ka, f.heading[a], f.cs[a], f.sn[a], kb, f.heading[b], f.cs[b], f.sn[b],
+                             rel, m);
+            }
             out.push_back(hull_half_plane(m.view(), q));
         }
     }

@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "geometry/swept_tuple.hpp"
+#include "shape/ctmat_margin.hpp"
 #include "shape/shape_file.hpp"
 #include "steer/simulation.hpp"
 #include "steer/velocity_obstacle.hpp"
@@ -264,6 +267,133 @@ TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
         // Signed offset of the lines' points across the exact line.
         EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.1);
     }
+}
+
+}  // namespace
+}  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// Random poses of two multi-tuple agents a few metres apart.
+struct PrePair {
+    AgentDef a, b;
+};
+
+PrePair random_pre_pair(std::mt19937& rng, int trial) {
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), off(-1.0, 1.0);
+    PrePair p;
+    p.a.shape = test::shape(trial % 2 ? "sedan" : "l_robot");
+    p.b.shape = test::shape(trial % 3 ? "sedan" : "bus");
+    p.a.heading = ang(rng);
+    p.b.heading = ang(rng);
+    const double d = p.a.shape->disc.r + p.b.shape->disc.r + 1.0 + 2.0 * (off(rng) + 1.0);
+    const double dir = ang(rng);
+    const Vec2 u(std::cos(dir), std::sin(dir));
+    p.a.position = Vec2(off(rng), off(rng));
+    p.b.position = p.a.position + d * u;
+    p.a.velocity = u * 1.5 + Vec2(off(rng), off(rng));
+    p.b.velocity = -u * 1.5 + Vec2(off(rng), off(rng));
+    return p;
+}
+
+Vec2 line_normal(const HalfPlane& l) { return perp(l.direction); }  // into the permitted side
+
+// ORCA's guarantee (and Theorem 2) needs both agents of a pair to build their lines from the same
+// velocity obstacle: A's line for tuple pair (i, j) and B's for (j, i) have opposite normals and
+// opposite velocity changes u. The table's entry for (A, B) is a different over-approximation
+// than the point reflection of its entry for (B, A) (the swept tuple is always the second
+// agent's), so matrvo-pre must look the pair up once, in an order both agents agree on.
+TEST(MatrvoPre, BothAgentsOfAPairUseTheSameVelocityObstacle) {
+    std::mt19937 rng(11);
+    for (Method m : {Method::matrvo, Method::matrvo_pre}) {
+        for (int trial = 0; trial < 200; ++trial) {
+            const PrePair pp = random_pre_pair(rng, trial);
+            SimParams p;
+            p.method = m;
+            p.neighbour_dist = 30.0;
+            p.tau = 10.0;  // long enough that no tuple pair is skipped
+            Simulation sim(p);
+            const AgentId ia = sim.add_agent(pp.a), ib = sim.add_agent(pp.b);
+            const auto la = sim.constraints(ia, 0.1), lb = sim.constraints(ib, 0.1);
+            const std::size_t na = pp.a.shape->ctmat.tuples.size();
+            const std::size_t nb = pp.b.shape->ctmat.tuples.size();
+            ASSERT_EQ(la.size(), na * nb) << method_name(m) << " trial " << trial;
+            ASSERT_EQ(lb.size(), na * nb) << method_name(m) << " trial " << trial;
+            for (std::size_t i = 0; i < na; ++i)
+                for (std::size_t j = 0; j < nb; ++j) {
+                    const HalfPlane& x = la[i * nb + j];
+                    const HalfPlane& y = lb[j * na + i];
+                    EXPECT_NEAR(line_normal(x).dot(line_normal(y)), -1.0, 1e-9)
+                        << method_name(m) << " trial " << trial << " pair " << i << "," << j;
+                    // Equal responsibilities: u_A = 2 (point_A - v_A) = -u_B.
+                    const Vec2 sum = (x.point - pp.a.velocity) + (y.point - pp.b.velocity);
+                    EXPECT_LT(sum.norm(), 1e-9)
+                        << method_name(m) << " trial " << trial << " pair " << i << "," << j;
+                }
+        }
+    }
+}
+
+// What matrvo-pre's lines do guarantee at any pose: the table's sum contains the exact one, so
+// each line, taken with A's full share of u, supports a velocity obstacle that contains the exact
+// one, and no relative velocity that the exact sum forbids within the horizon is permitted. (The
+// lines need not be close to matrvo's: when the relative velocity is near the obstacle's axis
+// the nearest boundary point of the bigger obstacle can lie on the other leg.) Checked where the
+// table's sum is clear of the origin; the collision case uses M / dt instead.
+TEST(MatrvoPre, LinesSupportAnObstacleContainingTheExactOne) {
+    std::mt19937 rng(11);
+    using ShapePair = std::pair<const ShapeModel*, const ShapeModel*>;
+    std::map<ShapePair, std::unique_ptr<MinkowskiTable>> tables;
+    int checked = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const PrePair pp = random_pre_pair(rng, trial);
+        SimParams p;
+        p.method = Method::matrvo_pre;
+        p.neighbour_dist = 30.0;
+        p.tau = 10.0;  // long enough that no tuple pair is skipped
+        Simulation sim(p);
+        const AgentId ia = sim.add_agent(pp.a);
+        sim.add_agent(pp.b);
+        const auto lines = sim.constraints(ia, 0.1);
+        const Ctmat ca = inflated(pp.a.shape->ctmat, p.ctmat_margin);
+        const Ctmat cb = inflated(pp.b.shape->ctmat, p.ctmat_margin);
+        ASSERT_EQ(lines.size(), ca.tuples.size() * cb.tuples.size()) << "trial " << trial;
+        // The same table as the simulation's (shapes registered in kind order) to tell the
+        // collision case; one per shape combination, they take a while to build.
+        const bool same = pp.a.shape == pp.b.shape;
+        std::unique_ptr<MinkowskiTable>& t = tables[{pp.a.shape.get(), pp.b.shape.get()}];
+        if (!t) {
+            t = std::make_unique<MinkowskiTable>();
+            t->add_shape(ca);
+            if (!same) t->add_shape(cb);
+        }
+        const MinkowskiTable& table = *t;
+        const int sb = same ? 0 : 1;
+        const Vec2 rel = pp.b.position - pp.a.position;
+        const Vec2 v_rel = pp.a.velocity - pp.b.velocity;
+        for (std::size_t i = 0; i < ca.tuples.size(); ++i)
+            for (std::size_t j = 0; j < cb.tuples.size(); ++j) {
+                TableHull h;
+                table.lookup(table.kind(0, static_cast<int>(i)), pp.a.heading,
+                             table.kind(sb, static_cast<int>(j)), pp.b.heading, rel, h);
+                if (origin_depth(h.circles()) > -1e-9) continue;  // the collision case
+                const HalfPlane& l = lines[i * cb.tuples.size() + j];
+                const auto exact = exact_sum(ca, ca.tuples[i], pp.a.heading, cb, cb.tuples[j],
+                                             pp.b.heading, rel);
+                // Permitted: (x - q) . n >= 0 in relative velocities, q = v_rel + u with A's
+                // share 0.5 of u. The exact VO^tau = union of s M for s >= 1 / tau lies on the
+                // other side iff h_M(n) <= 0 and h_M(n) / tau <= q . n.
+                const Vec2 n = line_normal(l);
+                const Vec2 q = v_rel + 2.0 * (l.point - pp.a.velocity);
+                const double hm = support(exact, n);
+                EXPECT_LE(hm, 1e-9) << "trial " << trial << " pair " << i << "," << j;
+                EXPECT_LE(hm / p.tau, q.dot(n) + 1e-9)
+                    << "trial " << trial << " pair " << i << "," << j;
+                ++checked;
+            }
+    }
+    EXPECT_GT(checked, 1000);
 }
 
 }  // namespace
