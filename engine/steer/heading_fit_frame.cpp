@@ -5,18 +5,14 @@
 
 namespace matrvo {
 
-double fit_heading(const ConstraintFrame& f, std::uint32_t a,
-                   std::span<const std::uint32_t> neighbours,
-                   std::span<const double> neighbour_turn_rate, const WidthTable& width,
-                   double rest_heading, const Vec2& v, const Vec2& preferred,
-                   double max_turn_rate, FrameFitScratch& scratch) {
-    HeadingFitParams params;
-    params.max_turn_rate = max_turn_rate;
-    const ShapeKind& k = f.kinds[f.kind[a]];
+namespace {
 
-    // Everything that can matter this step: neighbours' tuples and the edges within the
-    // look-ahead of the agent's bounding disc.
-    std::vector<FitPiece>& pieces = scratch.pieces;
+// Everything that can matter this step: neighbours' tuples and the edges within `reach` of the
+// agent's bounding disc.
+void gather_pieces(const ConstraintFrame& f, std::uint32_t a,
+                   std::span<const std::uint32_t> neighbours,
+                   std::span<const double> neighbour_turn_rate, double reach,
+                   std::vector<FitPiece>& pieces) {
     pieces.clear();
     for (std::size_t n = 0; n < neighbours.size(); ++n) {
         const std::uint32_t b = neighbours[n];
@@ -26,12 +22,26 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
         for (std::uint32_t t = f.tuple_begin[b]; t < f.tuple_begin[b + 1]; ++t)
             pieces.push_back({f.t0[t], f.t1[t], f.vel[b], true, f.pos[b], turn});
     }
-    const double speed = std::max(v.norm(), preferred.norm());
-    const double reach =
-        f.bound[a].r + params.margin + std::max(params.min_lookahead, speed * params.lookahead_time);
     for (const ObstacleEdge& e : f.edges)
         if ((e.bound.c - f.bound[a].c).norm() - e.bound.r <= reach)
             pieces.push_back({{e.p, 0.0}, {e.q, 0.0}, Vec2::Zero()});
+}
+
+}  // namespace
+
+double fit_heading(const ConstraintFrame& f, std::uint32_t a,
+                   std::span<const std::uint32_t> neighbours,
+                   std::span<const double> neighbour_turn_rate, const WidthTable& width,
+                   double rest_heading, const Vec2& v, const Vec2& preferred,
+                   double max_turn_rate, FrameFitScratch& scratch) {
+    HeadingFitParams params;
+    params.max_turn_rate = max_turn_rate;
+    const ShapeKind& k = f.kinds[f.kind[a]];
+    const double speed = std::max(v.norm(), preferred.norm());
+    const double reach =
+        f.bound[a].r + params.margin + std::max(params.min_lookahead, speed * params.lookahead_time);
+    std::vector<FitPiece>& pieces = scratch.pieces;
+    gather_pieces(f, a, neighbours, neighbour_turn_rate, reach, pieces);
 
     FitAgent agent;
     agent.tuple_c0 = k.tuple_c0;
@@ -45,6 +55,22 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     agent.rest_heading = f.heading[a] + std::remainder(rest_heading - f.heading[a], 2 * M_PI);
     const HeadingFitResult r = heading_fit(agent, pieces, f.dt, params, scratch.fit);
     return std::remainder(r.heading, 2 * M_PI);
+}
+
+double checked_turn(const ConstraintFrame& f, std::uint32_t a,
+                    std::span<const std::uint32_t> neighbours,
+                    std::span<const double> neighbour_turn_rate, double delta, const Vec2& v,
+                    FrameFitScratch& scratch, int halvings) {
+    if (delta == 0.0) return f.heading[a];
+    const ShapeKind& k = f.kinds[f.kind[a]];
+    // Whatever the body can reach during the step: its bound plus the step's travel.
+    const double reach = f.bound[a].r + (v.norm() + f.speed_bound[a]) * f.dt + 1.0;
+    gather_pieces(f, a, neighbours, neighbour_turn_rate, reach, scratch.pieces);
+    for (int i = 0; i <= halvings; ++i, delta *= 0.5)
+        if (turn_is_clear(k.tuple_c0, k.tuple_c1, f.pos[a], f.heading[a], f.heading[a] + delta, v,
+                          f.dt, scratch.pieces, 0.0))
+            return std::remainder(f.heading[a] + delta, 2 * M_PI);
+    return f.heading[a];
 }
 
 }  // namespace matrvo

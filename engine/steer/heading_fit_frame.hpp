@@ -28,4 +28,12 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
                    double rest_heading, const Vec2& v, const Vec2& preferred,
                    double max_turn_rate, FrameFitScratch& scratch);
 
+// The `velocity` heading policy's turn by `delta` (already limited by the turn rate), applied
+// only as far as the body swept through it stays clear of the same neighbours and obstacle edges
+// as above (turn_is_clear); halved up to `halvings` times, then no turn. Returns the new heading.
+double checked_turn(const ConstraintFrame& f, std::uint32_t a,
+                    std::span<const std::uint32_t> neighbours,
+                    std::span<const double> neighbour_turn_rate, double delta, const Vec2& v,
+                    FrameFitScratch& scratch, int halvings = 3);
+
 }  // namespace matrvo

@@ -379,14 +379,14 @@ struct Simulation::Impl {
         const double target = std::atan2(v.y(), v.x());
         const double delta = wrap_angle(target - s.heading);
         const double max_turn = s.def.max_turn_rate * dt;
-        return wrap_angle(s.heading + std::clamp(delta, -max_turn, max_turn));
+        const double turn = std::clamp(delta, -max_turn, max_turn);
+        if (turn == 0.0) return s.heading;
+        collect_fit_neighbours(a, w);
+        return checked_turn(f, a, w.fit_neighbours, w.fit_turn_rates, turn, v, w.fit);
     }
 
-    // Paper Sec. 6 (heading_fit_frame.hpp): the neighbours of this step, each with the turn it
-    // may make itself during the step, and the initial heading as the rest heading.
-    double fit_heading_of(const ConstraintFrame& f, std::uint32_t a, const Vec2& v,
-                          WorkerScratch& w) const {
-        const AgentSlot& s = slots[dense_slot[a]];
+    // The neighbours of this step, each with the turn it may make itself during the step.
+    void collect_fit_neighbours(std::uint32_t a, WorkerScratch& w) const {
         const auto k = static_cast<std::size_t>(params.max_neighbours);
         w.fit_neighbours.clear();
         w.fit_turn_rates.clear();
@@ -397,6 +397,14 @@ struct Simulation::Impl {
             w.fit_turn_rates.push_back(db.heading_policy == HeadingPolicy::fixed ? 0.0
                                                                                  : db.max_turn_rate);
         }
+    }
+
+    // Paper Sec. 6 (heading_fit_frame.hpp): the neighbours of this step, each with the turn it
+    // may make itself during the step, and the initial heading as the rest heading.
+    double fit_heading_of(const ConstraintFrame& f, std::uint32_t a, const Vec2& v,
+                          WorkerScratch& w) const {
+        const AgentSlot& s = slots[dense_slot[a]];
+        collect_fit_neighbours(a, w);
         return fit_heading(f, a, w.fit_neighbours, w.fit_turn_rates, kinds[s.kind].width,
                            s.def.heading, v, d_pref[a], s.def.max_turn_rate, w.fit);
     }

@@ -145,6 +145,42 @@ TEST(SimulationHeading, VelocityPolicyTurnsAtMostMaxTurnRate) {
     EXPECT_EQ(sim.heading(b), 0.0);
 }
 
+// The velocity policy checks its turn like `fit`: a bus 0.2 m beside another may not swing its
+// 12 m body into it, while the same bus alone turns by the full rate.
+TEST(SimulationHeading, VelocityPolicyTurnIsSweepChecked) {
+    for (const bool neighbour : {false, true}) {
+        Simulation sim;
+        AgentDef d;
+        d.shape = shape("bus");
+        d.goal = Vec2(-40, 0.0);  // behind: the body wants to swing round
+        d.heading_policy = HeadingPolicy::velocity;
+        d.max_turn_rate = 1.0;
+        const AgentId a = sim.add_agent(d);
+        AgentId b{};
+        if (neighbour) {
+            AgentDef e = d;
+            e.heading_policy = HeadingPolicy::fixed;
+            e.goal.reset();
+            // Parallel, 0.2 m between the bodies, on the side the turn swings the rear into.
+            e.position = Vec2(0, -(2.55 + 0.2));  // the bus is 2.55 m wide
+            b = sim.add_agent(e);
+        }
+        const double h0 = sim.heading(a);
+        for (int i = 0; i < 5; ++i) {
+            sim.step(0.1);
+            if (neighbour) {
+                ASSERT_FALSE(test::outlines_overlap(sim, a, b)) << "step " << i;
+            }
+        }
+        const double turned = std::abs(std::remainder(sim.heading(a) - h0, 2 * M_PI));
+        if (neighbour) {
+            EXPECT_LT(turned, 0.5 - 1e-9);  // held back by the check
+        } else {
+            EXPECT_NEAR(turned, 0.5, 1e-9);  // 5 steps at 1 rad/s
+        }
+    }
+}
+
 TEST(SimulationNeighbours, NearestFirstAndCapped) {
     SimParams p;
     p.max_neighbours = 2;
