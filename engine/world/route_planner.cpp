@@ -36,6 +36,7 @@ RoutePlanner::RoutePlanner(const std::vector<Polygon>& obstacles, double clearan
             const Vec2& v = p[i];
             const Vec2& nxt = p[(i + 1) % n];
             if (orientation(prev, v, nxt) <= 0) continue;  // reflex or flat: never on a route
+            corners_.push_back(v);
             const Vec2 n1 = outward_normal(prev, v), n2 = outward_normal(v, nxt);
             const double scale = std::min(2.0, 1.0 / std::max(1e-9, std::sqrt(0.5 * (1.0 + n1.dot(n2)))));
             const Vec2 node = v + clearance * scale * (n1 + n2).normalized();
@@ -49,7 +50,7 @@ RoutePlanner::RoutePlanner(const std::vector<Polygon>& obstacles, double clearan
     for (std::size_t i = 0; i < m; ++i) {
         dist_[i * m + i] = 0.0;
         for (std::size_t j = i + 1; j < m; ++j)
-            if (visible(nodes_[i], nodes_[j]))
+            if (sight_clear(nodes_[i], nodes_[j]))
                 dist_[i * m + j] = dist_[j * m + i] = (nodes_[i] - nodes_[j]).norm();
     }
     for (std::size_t k = 0; k < m; ++k)
@@ -71,10 +72,25 @@ bool RoutePlanner::visible(const Vec2& p, const Vec2& q) const {
     return true;
 }
 
+bool RoutePlanner::sight_clear(const Vec2& p, const Vec2& q) const {
+    if (!visible(p, q)) return false;
+    const double rho = 0.5 * clearance_;
+    const Vec2 d = q - p;
+    const double len2 = d.squaredNorm();
+    if (len2 <= 0.0) return true;
+    for (const Vec2& c : corners_) {
+        if ((c - p).norm() < rho || (c - q).norm() < rho) continue;
+        const double t = (c - p).dot(d) / len2;
+        if (t <= 0.0 || t >= 1.0) continue;  // then the nearest point is an end, >= rho away
+        if (std::abs(cross(d, c - p)) < rho * std::sqrt(len2)) return false;
+    }
+    return true;
+}
+
 RoutePlanner::Best RoutePlanner::best(const Vec2& from, const Vec2& to,
                                        std::vector<int>& seen_to) const {
     Best b;
-    if (visible(from, to)) {
+    if (sight_clear(from, to)) {
         b.length = (to - from).norm();
         return b;
     }
@@ -82,11 +98,11 @@ RoutePlanner::Best RoutePlanner::best(const Vec2& from, const Vec2& to,
     // Nodes seen from `to`, once.
     seen_to.clear();
     for (std::size_t j = 0; j < m; ++j)
-        if (visible(nodes_[j], to)) seen_to.push_back(static_cast<int>(j));
+        if (sight_clear(nodes_[j], to)) seen_to.push_back(static_cast<int>(j));
     double best_len = kInf;
     for (std::size_t i = 0; i < m; ++i) {
         const double a = (nodes_[i] - from).norm();
-        if (a < 0.5 * clearance_ || a >= best_len || !visible(from, nodes_[i])) continue;
+        if (a < 0.5 * clearance_ || a >= best_len || !sight_clear(from, nodes_[i])) continue;
         for (const int sj : seen_to) {
             const auto j = static_cast<std::size_t>(sj);
             const double len = a + dist_[i * m + j] + (to - nodes_[j]).norm();

@@ -66,7 +66,7 @@ TEST(RoutePlanner, RandomRoutesHaveVisibleLegsAndBeatBruteForceDetours) {
         Vec2 at = from;
         for (int leg = 0; leg < 40 && at != to; ++leg) {
             const Vec2 nxt = rp.next(at, to, s);
-            ASSERT_TRUE(rp.visible(at, nxt)) << "trial " << trial;
+            ASSERT_TRUE(rp.sight_clear(at, nxt)) << "trial " << trial;
             walked += (nxt - at).norm();
             at = nxt;
         }
@@ -74,17 +74,40 @@ TEST(RoutePlanner, RandomRoutesHaveVisibleLegsAndBeatBruteForceDetours) {
         const double len = rp.route_length(from, to);
         EXPECT_NEAR(walked, len, 1e-9) << "trial " << trial;
         EXPECT_GE(len, (to - from).norm() - 1e-9);
-        // Brute force over one or two intermediate nodes with visible legs.
-        double brute = rp.visible(from, to) ? (to - from).norm() : 1e300;
+        // Brute force over one or two intermediate nodes with clear legs.
+        double brute = rp.sight_clear(from, to) ? (to - from).norm() : 1e300;
         for (const Vec2& a : rp.nodes()) {
-            if (!rp.visible(from, a)) continue;
-            if (rp.visible(a, to)) brute = std::min(brute, (a - from).norm() + (to - a).norm());
+            if (!rp.sight_clear(from, a)) continue;
+            if (rp.sight_clear(a, to)) brute = std::min(brute, (a - from).norm() + (to - a).norm());
             for (const Vec2& b : rp.nodes())
-                if (rp.visible(a, b) && rp.visible(b, to))
+                if (rp.sight_clear(a, b) && rp.sight_clear(b, to))
                     brute = std::min(brute, (a - from).norm() + (b - a).norm() + (to - b).norm());
         }
         EXPECT_LE(len, brute + 1e-9) << "trial " << trial;
     }
+}
+
+// four_square_160: an agent below a block, a few centimetres either side of the line from its
+// goal past the block's corner. A point test let the leg that grazes the corner count as clear
+// on one side of that line and sent the agent back to the corner node on the other, so the
+// target flipped every tick and the agent stayed at the corner. Now the leg must pass the corner
+// at half the clearance: the target is the corner node on both sides, and from there the goal.
+TEST(RoutePlanner, LegGrazingACornerIsNotClear) {
+    const double c = 0.9;
+    const RoutePlanner rp({square(0, 0, 1)}, c);
+    std::vector<int> s;
+    const Vec2 to(1.5, 30.0);
+    const Vec2 corner_node(1.0 + c, -1.0 - c);
+    for (double x = 0.8; x <= 1.2; x += 0.01) {
+        const Vec2 from(x, -1.8);
+        const Vec2 first = rp.next(from, to, s);
+        EXPECT_NEAR((first - corner_node).norm(), 0.0, 1e-12) << "from x = " << x;
+    }
+    EXPECT_TRUE(rp.visible(Vec2(1.05, -1.8), to));  // the point test alone calls it clear
+    EXPECT_FALSE(rp.sight_clear(Vec2(1.05, -1.8), to));
+    EXPECT_EQ(rp.next(corner_node, to, s), to);
+    // From the edge of the disc in which the node counts as reached, toward the block.
+    EXPECT_EQ(rp.next(corner_node - Vec2(0.5 * c - 1e-6, 0.0), to, s), to);
 }
 
 TEST(RoutePlanner, WallWithDoorRoutesThroughTheDoor) {

@@ -46,10 +46,10 @@ INSTANTIATE_TEST_SUITE_P(World, ShippedScenario,
                                            "antipodal_mixed", "narrow_door_50", "road_crossing"));
 
 // EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): no exact
-// collision, but 157 of 160 agents at their goals after 150 s (158 after 300 s). The last ones
-// are pushed by the crossing crowds into a side street and wedged between other agents against
-// a block corner; routing (world/route_planner.hpp) sends them the right way, but the local
-// jam does not dissolve. See docs/simulation.md, "Known limitation: crowds".
+// collision, but at most 158 of 160 agents at their goals at once within 150 s. The last ones
+// stall close to their goals among agents already parked at theirs (pushed past the goal by a
+// passing agent, or swinging between two parked neighbours). See docs/simulation.md, "Known
+// limitation: crowds".
 INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenario, ::testing::Values("four_square_160"));
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
