@@ -39,3 +39,9 @@ if(bench_srcs)
   target_compile_definitions(bench_kernels PRIVATE ${MATRVO_TEST_DEFS})
   set_target_properties(bench_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+
+# Diagnostic tools (not tests): the first exact collision of a scenario, explained.
+add_executable(diag_first_collision ${CMAKE_CURRENT_SOURCE_DIR}/diag/diag_first_collision.cpp)
+target_link_libraries(diag_first_collision PRIVATE matrvo_engine matrvo_warnings)
+target_compile_definitions(diag_first_collision PRIVATE ${MATRVO_TEST_DEFS})
+set_target_properties(diag_first_collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -33,7 +33,18 @@ void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& tab
     // far apart (other leg near the obstacle's axis), and then the pair's two halves of the
     // avoidance do not add up. So the pair is looked up from the agent that precedes, and the
     // other agent uses the point reflection of that sum (a half-turn keeps the hull order).
+    //
+    // The entry is an over-approximation, which is conservative for the velocity obstacle of two
+    // tuples apart but not for the collision case: when the entry contains the origin while the
+    // exact sum does not (the bin's sweep reaches over the other agent: the origin was up to
+    // 0.75 m deep on the mixed ring), vo_nearest treats the tuples as overlapping and asks them
+    // to leave the entry within one time step instead of avoiding the exact sum over the horizon.
+    // In crowds that demand (depth / dt, e.g. 0.5 m/s for 5 cm) made programs infeasible and the
+    // least-penetration fallback then let real outlines touch. So a pair whose entry contains
+    // the origin is decided with the exact sum, as matrvo does: both agents see the same entry
+    // (point reflection), so both take this branch, and the exact sums are reflections as well.
     const bool flip = precedes(f, b, a);
+    const bool exact_hulls = !f.thull.empty();
     TableHull m;
     for (std::uint32_t i = a0; i < a1; ++i) {
         for (std::uint32_t j = b0; j < b1; ++j) {
@@ -47,7 +58,15 @@ void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& tab
                 table.lookup(ka, f.heading[a], f.cs[a], f.sn[a], kb, f.heading[b], f.cs[b], f.sn[b],
                              rel, m);
             }
-            out.push_back(hull_half_plane(m.view(), q));
+            // The same test that picks the collision case (no tangent legs), so nothing else does.
+            const VoNearest r = vo_nearest(m.view(), q.v_a - q.v_b, q.tau, q.dt);
+            if (!r.overlapping) {
+                out.push_back(half_plane_from(q.v_a, r, q.share));
+                continue;
+            }
+            out.push_back(exact_hulls
+                              ? tuple_hull_pair_half_plane(f.thull[i], f.thull[j], q)
+                              : tuple_pair_half_plane(f.t0[i], f.t1[i], f.t0[j], f.t1[j], q));
         }
     }
 }

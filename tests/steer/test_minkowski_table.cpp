@@ -396,6 +396,88 @@ TEST(MatrvoPre, LinesSupportAnObstacleContainingTheExactOne) {
     EXPECT_GT(checked, 1000);
 }
 
+// The collision case must not come from the table: its entry is swept over the bin, so it can
+// contain the origin while the tuples are apart, and then the M / dt line demands leaving the
+// entry within one step, far more than avoiding the exact sum within the horizon; in the
+// antipodal crowds that made programs infeasible and let outlines touch. Where the entry contains
+// the origin, matrvo-pre's line is matrvo's (exact sum, collision case only if the tuples do
+// overlap), for both agents.
+TEST(MatrvoPre, WhereTheEntryContainsTheOriginTheLineIsExact) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), uf(0.0, 1.0), uv(-2.0, 2.0);
+    using ShapePair = std::pair<const ShapeModel*, const ShapeModel*>;
+    std::map<ShapePair, std::unique_ptr<MinkowskiTable>> tables;
+    int entry_only = 0, both = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        AgentDef a, b;
+        a.shape = test::shape(trial % 2 ? "sedan" : "bus");
+        b.shape = test::shape(trial % 3 ? "bus" : "sedan");
+        a.heading = ang(rng);
+        b.heading = ang(rng);
+        // Bounding discs overlapping by up to half the smaller one: tuples near each other.
+        const double dir = ang(rng);
+        const double reach = a.shape->disc.r + b.shape->disc.r;
+        const double d = reach - uf(rng) * std::min(a.shape->disc.r, b.shape->disc.r);
+        b.position = d * Vec2(std::cos(dir), std::sin(dir));
+        a.velocity = Vec2(uv(rng), uv(rng));
+        b.velocity = Vec2(uv(rng), uv(rng));
+        SimParams p;
+        p.neighbour_dist = 30.0;
+        p.tau = 10.0;  // long enough that no tuple pair is skipped
+        std::vector<HalfPlane> lines[2][2];  // [method][agent]
+        for (int m = 0; m < 2; ++m) {
+            p.method = m ? Method::matrvo_pre : Method::matrvo;
+            Simulation sim(p);
+            const AgentId ia = sim.add_agent(a), ib = sim.add_agent(b);
+            lines[m][0] = sim.constraints(ia, 0.1);
+            lines[m][1] = sim.constraints(ib, 0.1);
+        }
+        const Ctmat ca = inflated(a.shape->ctmat, p.ctmat_margin);
+        const Ctmat cb = inflated(b.shape->ctmat, p.ctmat_margin);
+        const std::size_t na = ca.tuples.size(), nb = cb.tuples.size();
+        ASSERT_EQ(lines[1][0].size(), na * nb);
+        ASSERT_EQ(lines[1][1].size(), na * nb);
+        const bool same = a.shape == b.shape;
+        std::unique_ptr<MinkowskiTable>& t = tables[{a.shape.get(), b.shape.get()}];
+        if (!t) {
+            t = std::make_unique<MinkowskiTable>();
+            t->add_shape(ca);
+            if (!same) t->add_shape(cb);
+        }
+        const int sb = same ? 0 : 1;
+        for (std::size_t i = 0; i < na; ++i)
+            for (std::size_t j = 0; j < nb; ++j) {
+                // The entry of the agent that comes first by position (a at the origin),
+                // which is the one both agents use.
+                const bool a_first =
+                    std::pair(0.0, 0.0) < std::pair(b.position.x(), b.position.y());
+                TableHull h;
+                if (a_first)
+                    t->lookup(t->kind(0, static_cast<int>(i)), a.heading,
+                              t->kind(sb, static_cast<int>(j)), b.heading, b.position, h);
+                else
+                    t->lookup(t->kind(sb, static_cast<int>(j)), b.heading,
+                              t->kind(0, static_cast<int>(i)), a.heading, -b.position, h);
+                if (origin_depth(h.circles()) < 1e-9) continue;
+                const auto exact = exact_sum(ca, ca.tuples[i], a.heading, cb, cb.tuples[j],
+                                             b.heading, b.position);
+                (origin_depth(exact) > 0.0 ? both : entry_only) += 1;
+                for (int k = 0; k < 2; ++k) {
+                    const std::size_t at = k == 0 ? i * nb + j : j * na + i;
+                    const HalfPlane& x = lines[0][k][at];
+                    const HalfPlane& y = lines[1][k][at];
+                    EXPECT_NEAR(x.direction.dot(y.direction), 1.0, 1e-12)
+                        << "trial " << trial << " pair " << i << "," << j << " agent " << k;
+                    EXPECT_LT((x.point - y.point).norm(), 1e-12)
+                        << "trial " << trial << " pair " << i << "," << j << " agent " << k;
+                }
+            }
+    }
+    // The case that matters, tuples apart but the entry over the origin, is common.
+    EXPECT_GT(entry_only, 20);
+    EXPECT_GT(both, 50) << entry_only;
+}
+
 }  // namespace
 }  // namespace matrvo
 

@@ -1,6 +1,7 @@
 // The shipped scenarios under matrvo: every agent reaches its goal with zero exact collisions
-// (agent-agent and agent-obstacle). Each run stops as soon as every agent has arrived, capped
-// at the scenario's own duration. The hallway has its own tests below.
+// (agent-agent and agent-obstacle); under matrvo-pre, zero exact collisions. Each run stops as
+// soon as every agent has arrived, capped at the scenario's own duration. The hallway has its
+// own tests below.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,6 +52,33 @@ INSTANTIATE_TEST_SUITE_P(World, ShippedScenario,
 // a block corner; routing (world/route_planner.hpp) sends them the right way, but the local
 // jam does not dissolve. See docs/simulation.md, "Known limitation: crowds".
 INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenario, ::testing::Values("four_square_160"));
+
+// The same scenes under matrvo-pre (precomputed swept tuple-pair sums, paper Sec. 5): zero exact
+// collisions, agent-agent and agent-obstacle. Its own suite so that it fails independently of
+// matrvo's and so that a scene can be disabled for this method alone.
+class ShippedScenarioPre : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedScenarioPre, MatrvoPreWithoutExactCollision) {
+    const Outcome o = run(GetParam(), Method::matrvo_pre);
+    EXPECT_EQ(o.collisions, 0u) << "after " << o.steps << " steps, " << o.at_goal << " of "
+                                << o.agents << " at their goals";
+    EXPECT_EQ(o.obstacle_collisions, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(World, ShippedScenarioPre,
+                         ::testing::Values("antipodal_sedan", "antipodal_bus", "antipodal_mixed",
+                                           "narrow_door_50", "road_crossing"));
+
+// EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): 2 colliding
+// pairs, 2 pair-ticks (50 of 50 at their goals after 58.6 s). Not a table error: at the centre
+// of the ring some 25 of the 50 bicycles are infeasible even after the horizon back-off, their
+// 0.1 m margins already overlap, and the least-penetration fallback lets outlines touch (the
+// first contact, tick 94, follows four ticks in which both agents' programs were infeasible at
+// every horizon by about 1 m/s). matrvo has the same weakness: it has no collision here, but 7
+// of 10 copies of this scene with the ring radius or preferred speed changed slightly (radius
+// 24.6 .. 25.4 m, speed 2.3 .. 2.7 m/s) collide under matrvo and 4 of 10 under matrvo-pre.
+INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenarioPre,
+                         ::testing::Values("antipodal_bicycle"));
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
     // The 4.6 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m):
