@@ -344,7 +344,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (j.contains("params")) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
-                                       "time_step", "max_tuples", "ctmat_margin",
+                                       "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
                                        "horizon_backoff", "via_radius"});
         s.tau = r.positive(p, "tau", "/params", s.tau);
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
@@ -353,6 +353,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         s.time_step = r.positive(p, "time_step", "/params", s.time_step);
         s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0);
         s.ctmat_margin = r.non_negative(p, "ctmat_margin", "/params", s.ctmat_margin);
+        s.ctmat_margin_time =
+            r.non_negative(p, "ctmat_margin_time", "/params", s.ctmat_margin_time);
         s.horizon_backoff = r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0);
         s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius);
     }
@@ -404,6 +406,7 @@ std::string scenario_to_json(const Scenario& s) {
                    {"max_neighbours", s.max_neighbours},
                    {"time_step", s.time_step},
                    {"ctmat_margin", s.ctmat_margin},
+                   {"ctmat_margin_time", s.ctmat_margin_time},
                    {"horizon_backoff", s.horizon_backoff},
                    {"via_radius", s.via_radius}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;

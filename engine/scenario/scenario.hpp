@@ -92,7 +92,8 @@ struct Scenario {
     int max_neighbours = 10;
     double time_step = 0.1;
     int max_tuples = 0;  // CTMAT tuple cap per shape (CtmatOptions::max_tuples); 0: no cap
-    double ctmat_margin = 0.1;  // m, SimParams::ctmat_margin
+    double ctmat_margin = 0.0;             // m, SimParams::ctmat_margin
+    double ctmat_margin_time = 0.2 / 3.0;  // s, SimParams::ctmat_margin_time
     int horizon_backoff = 3;    // SimParams::horizon_backoff
     double via_radius = 1.0;    // m, a waypoint counts as passed within this distance
     std::uint64_t seed = 1;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <map>
 #include <unordered_map>
 
 #include "steer/constraints_frame.hpp"
@@ -62,6 +63,8 @@ void check_params(const SimParams& p) {
     if (p.max_neighbours < 0) bad("max_neighbours must be >= 0");
     if (p.threads < 1) bad("threads must be >= 1");
     if (!(p.ctmat_margin >= 0) || !std::isfinite(p.ctmat_margin)) bad("ctmat_margin must be >= 0");
+    if (!(p.ctmat_margin_time >= 0) || !std::isfinite(p.ctmat_margin_time))
+        bad("ctmat_margin_time must be >= 0");
     if (p.horizon_backoff < 0) bad("horizon_backoff must be >= 0");
 }
 
@@ -116,9 +119,9 @@ struct Simulation::Impl {
     // Incremented by add/remove: neighbour lists of an older step refer to stale dense indices.
     std::uint64_t epoch = 1, computed_epoch = 0;
 
-    // Shape kinds, one per distinct ShapeModel pointer.
+    // Shape kinds, one per distinct (ShapeModel pointer, steering margin).
     std::vector<ShapeKind> kinds;
-    std::unordered_map<const ShapeModel*, std::uint32_t> kind_of;
+    std::map<std::pair<const ShapeModel*, double>, std::uint32_t> kind_of;
     std::vector<std::unique_ptr<ErvoTable>> ervo;  // kinds^2 when built
     std::size_t ervo_kinds = 0;
     std::unique_ptr<MinkowskiTable> tuple_table;   // matrvo-pre; shape ids = kind indices
@@ -162,21 +165,31 @@ struct Simulation::Impl {
         return AgentId{slot + 1, slots[slot].generation};
     }
 
-    std::uint32_t kind_for(const std::shared_ptr<const ShapeModel>& m) {
-        auto it = kind_of.find(m.get());
+    // SimParams::ctmat_margin and ctmat_margin_time.
+    double margin_of(const AgentDef& d) const { return ctmat_steering_margin(params, d.max_speed); }
+
+    std::uint32_t kind_for(const AgentDef& d) {
+        const double margin = margin_of(d);
+        const auto key = std::make_pair(d.shape.get(), margin);
+        auto it = kind_of.find(key);
         if (it != kind_of.end()) return it->second;
         const auto k = static_cast<std::uint32_t>(kinds.size());
-        kinds.push_back(make_shape_kind(m, kEllipseVertices, params.ctmat_margin));
-        kind_of.emplace(m.get(), k);
+        kinds.push_back(make_shape_kind(d.shape, kEllipseVertices, margin));
+        kind_of.emplace(key, k);
         return k;
     }
 
-    // The steering tuples depend on SimParams::ctmat_margin: rebuild every kind (and the
-    // matrvo-pre tables built from them) when it changes. ERVO tables use the bare ellipses.
+    // The steering tuples depend on the margins: when those parameters change, every kind is
+    // made again (with the ERVO and matrvo-pre tables indexed by kind) and re-assigned.
     void rebuild_kinds() {
-        for (ShapeKind& k : kinds) k = make_shape_kind(k.model, kEllipseVertices, params.ctmat_margin);
+        kinds.clear();
+        kind_of.clear();
+        ervo.clear();
+        ervo_kinds = 0;
         tuple_table.reset();
         tuple_table_kinds = 0;
+        for (AgentSlot& s : slots)
+            if (s.alive) s.kind = kind_for(s.def);
     }
 
     void ensure_threads() {
@@ -489,6 +502,10 @@ struct Simulation::Impl {
     }
 };
 
+double ctmat_steering_margin(const SimParams& params, double max_speed) {
+    return params.ctmat_margin + params.ctmat_margin_time * max_speed;
+}
+
 Simulation::Simulation(const SimParams& params) : impl_(std::make_unique<Impl>(params)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
@@ -498,7 +515,8 @@ const SimParams& Simulation::params() const { return impl_->params; }
 void Simulation::set_params(const SimParams& params) {
     check_params(params);
     Impl& m = *impl_;
-    const bool margin_changed = params.ctmat_margin != m.params.ctmat_margin;
+    const bool margin_changed = params.ctmat_margin != m.params.ctmat_margin ||
+                                params.ctmat_margin_time != m.params.ctmat_margin_time;
     m.params = params;
     if (margin_changed) m.rebuild_kinds();
 }
@@ -517,7 +535,7 @@ AgentId Simulation::add_agent(const AgentDef& def) {
     AgentSlot& s = m.slots[slot];
     s.alive = true;
     s.def = def;
-    s.kind = m.kind_for(def.shape);
+    s.kind = m.kind_for(def);
     s.pos = def.position;
     s.vel = def.velocity;
     s.heading = def.heading;
@@ -559,6 +577,10 @@ std::vector<AgentId> Simulation::agents() const {
 }
 
 const AgentDef& Simulation::def(AgentId id) const { return impl_->agent(id).def; }
+double Simulation::steering_margin(AgentId id) const {
+    return impl_->kinds[impl_->agent(id).kind].margin;
+}
+
 const ShapeModel& Simulation::shape(AgentId id) const { return *impl_->agent(id).def.shape; }
 Vec2 Simulation::position(AgentId id) const { return impl_->agent(id).pos; }
 double Simulation::heading(AgentId id) const { return impl_->agent(id).heading; }
@@ -617,7 +639,10 @@ void Simulation::set_responsibility(AgentId id, double w) {
 void Simulation::set_max_speed(AgentId id, double max_speed) {
     if (!(max_speed > 0) || !std::isfinite(max_speed))
         throw std::invalid_argument("set_max_speed: must be > 0");
-    impl_->agent(id).def.max_speed = max_speed;
+    Impl& m = *impl_;
+    AgentSlot& s = m.agent(id);
+    s.def.max_speed = max_speed;
+    s.kind = m.kind_for(s.def);  // the steering margin may depend on the speed
 }
 
 ObstacleId Simulation::add_obstacle(const Polygon& world_polygon) {

@@ -53,18 +53,25 @@ struct SimParams {
     // from its nearest neighbour (to its right when exactly aligned). The constraints are
     // unchanged, so collision avoidance is unaffected; set false for the plain behaviour.
     bool sidestep = true;
-    // Clearance (m) added to the radius of every CTMAT circle when matrvo and matrvo-pre steer
-    // (and when the fit heading policy measures widths and checks turns). A CTMAT fits its outline
-    // to within millimetres, so without it the least-penetration fallback of a crowded step turns
+    // Clearance added to the radius of every CTMAT circle when matrvo and matrvo-pre steer (and
+    // when the heading policies measure widths and check turns): ctmat_margin (m) plus
+    // ctmat_margin_time (s) times the agent's max_speed, so that faster agents keep more room
+    // (0.2 m at 3 m/s, 0.1 m at 1.5 m/s by default). A CTMAT fits its outline to within
+    // millimetres, so without a margin the least-penetration fallback of a crowded step turns
     // straight into outline contact; discs and ellipses carry that slack by construction. Audits
-    // always judge the bare CTMAT. 0 gives the paper's plain representation.
-    double ctmat_margin = 0.1;
+    // always judge the bare CTMAT. Both 0 give the paper's plain representation.
+    double ctmat_margin = 0.0;
+    double ctmat_margin_time = 0.2 / 3.0;
     // When an agent's program is infeasible, re-solve with the horizon halved, up to this many
     // times (never below the time step), before the least-penetration fallback: a velocity that
     // is collision-free over a shorter horizon is preferred to one that penetrates the longer one
     // (Theorem 2 then holds for the shorter horizon). 0 gives ORCA's plain fallback.
     int horizon_backoff = 3;
 };
+
+// The clearance the CTMAT steering tuples of an agent with this max speed carry
+// (SimParams::ctmat_margin + ctmat_margin_time * max_speed).
+double ctmat_steering_margin(const SimParams& params, double max_speed);
 
 // Counters of the last compute_velocities call (cheap; for tests and benchmarks).
 struct StepStats {
@@ -99,6 +106,8 @@ public:
 
     const AgentDef& def(AgentId id) const;  // position/heading/velocity fields are the initial ones
     const ShapeModel& shape(AgentId id) const;
+    // The clearance its CTMAT steering tuples carry (ctmat_steering_margin of its max speed).
+    double steering_margin(AgentId id) const;
     Vec2 position(AgentId id) const;
     double heading(AgentId id) const;
     Vec2 velocity(AgentId id) const;

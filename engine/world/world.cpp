@@ -84,6 +84,7 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
     p.neighbour_dist = scenario_.neighbour_dist;
     p.max_neighbours = scenario_.max_neighbours;
     p.ctmat_margin = scenario_.ctmat_margin;
+    p.ctmat_margin_time = scenario_.ctmat_margin_time;
     p.horizon_backoff = scenario_.horizon_backoff;
     p.threads = std::max(1, options.threads);
     sim_ = std::make_unique<Simulation>(p);

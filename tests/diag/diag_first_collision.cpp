@@ -182,9 +182,9 @@ int compare_at(const LoadedScenario& sc, Method method, int tick) {
                 pre.lines.size() - pre.n_obst, ex.lines.size() - ex.n_obst, worst,
                 worst_angle * 180.0 / 3.14159265358979);
             const ShapeKind ka = make_shape_kind(std::make_shared<ShapeModel>(w.shape(i)), 16,
-                                                 sim.params().ctmat_margin);
+                                                 sim.steering_margin(w.agent_id(i)));
             const ShapeKind kb = make_shape_kind(std::make_shared<ShapeModel>(w.shape(j)), 16,
-                                                 sim.params().ctmat_margin);
+                                                 sim.steering_margin(w.agent_id(j)));
             report_sums(ka, kb, w.pose(i), w.pose(j));
         }
     }
@@ -247,9 +247,9 @@ int main(int argc, char** argv) {
     Simulation& sim = w.simulation();
     const AgentId ia = w.agent_id(i), ib = w.agent_id(j);
     const ShapeKind ka =
-        make_shape_kind(std::make_shared<ShapeModel>(w.shape(i)), 16, sim.params().ctmat_margin);
+        make_shape_kind(std::make_shared<ShapeModel>(w.shape(i)), 16, sim.steering_margin(ia));
     const ShapeKind kb =
-        make_shape_kind(std::make_shared<ShapeModel>(w.shape(j)), 16, sim.params().ctmat_margin);
+        make_shape_kind(std::make_shared<ShapeModel>(w.shape(j)), 16, sim.steering_margin(ib));
     const int first_report = std::max(1, target - 3);
     while (w.tick() < first_report - 1) w.step();
     for (int t = first_report; t <= target; ++t) {

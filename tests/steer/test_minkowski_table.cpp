@@ -356,8 +356,8 @@ TEST(MatrvoPre, LinesSupportAnObstacleContainingTheExactOne) {
         const AgentId ia = sim.add_agent(pp.a);
         sim.add_agent(pp.b);
         const auto lines = sim.constraints(ia, 0.1);
-        const Ctmat ca = inflated(pp.a.shape->ctmat, p.ctmat_margin);
-        const Ctmat cb = inflated(pp.b.shape->ctmat, p.ctmat_margin);
+        const Ctmat ca = inflated(pp.a.shape->ctmat, ctmat_steering_margin(p, pp.a.max_speed));
+        const Ctmat cb = inflated(pp.b.shape->ctmat, ctmat_steering_margin(p, pp.b.max_speed));
         ASSERT_EQ(lines.size(), ca.tuples.size() * cb.tuples.size()) << "trial " << trial;
         // The same table as the simulation's (shapes registered in kind order) to tell the
         // collision case; one per shape combination, they take a while to build.
@@ -432,8 +432,8 @@ TEST(MatrvoPre, WhereTheEntryContainsTheOriginTheLineIsExact) {
             lines[m][0] = sim.constraints(ia, 0.1);
             lines[m][1] = sim.constraints(ib, 0.1);
         }
-        const Ctmat ca = inflated(a.shape->ctmat, p.ctmat_margin);
-        const Ctmat cb = inflated(b.shape->ctmat, p.ctmat_margin);
+        const Ctmat ca = inflated(a.shape->ctmat, ctmat_steering_margin(p, a.max_speed));
+        const Ctmat cb = inflated(b.shape->ctmat, ctmat_steering_margin(p, b.max_speed));
         const std::size_t na = ca.tuples.size(), nb = cb.tuples.size();
         ASSERT_EQ(lines[1][0].size(), na * nb);
         ASSERT_EQ(lines[1][1].size(), na * nb);

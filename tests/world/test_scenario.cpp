@@ -139,6 +139,8 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                  "/agents/0/via", "expected a list");
     expect_error(with_agents(kAgent0, R"("params": {"ctmat_margin": -0.1}, )"),
                  "/params/ctmat_margin", "must be >= 0");
+    expect_error(with_agents(kAgent0, R"("params": {"ctmat_margin_time": -1}, )"),
+                 "/params/ctmat_margin_time", "must be >= 0");
     expect_error(with_agents(kAgent0, R"("params": {"horizon_backoff": -1}, )"),
                  "/params/horizon_backoff", "out of range");
     expect_error(with_agents(kAgent0, R"("params": {"via_radius": 0}, )"), "/params/via_radius",
@@ -148,13 +150,14 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
 }
 
 TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
-    const std::string body = R"({"name": "t", "params": {"ctmat_margin": 0.25, "horizon_backoff": 1,
+    const std::string body = R"({"name": "t", "params": {"ctmat_margin": 0.25, "ctmat_margin_time": 0.5, "horizon_backoff": 1,
         "via_radius": 2.5},
         "agents": [{"shape": "sedan", "position": [0, 0], "goal": [40, 0], "via": [[10, 5], [20, -5]]}],
         "generators": [{"type": "lattice", "shapes": ["pedestrian"], "rows": 1, "cols": 2,
                         "origin": [0, 20], "spacing": 3, "goal_offset": [30, 0], "via": [[15, 25]]}]})";
     const LoadedScenario sc = load_scenario(write("via.json", body), kShapes);
     EXPECT_EQ(sc.scenario.ctmat_margin, 0.25);
+    EXPECT_EQ(sc.scenario.ctmat_margin_time, 0.5);
     EXPECT_EQ(sc.scenario.horizon_backoff, 1);
     EXPECT_EQ(sc.scenario.via_radius, 2.5);
     ASSERT_EQ(sc.agents.size(), 3u);

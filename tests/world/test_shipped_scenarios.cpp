@@ -44,14 +44,8 @@ TEST_P(ShippedScenario, MatrvoEveryAgentAtGoalWithoutExactCollision) {
 // two_streams_500 is left out for CI time (500 agents; see docs/scenarios.md for its figures).
 INSTANTIATE_TEST_SUITE_P(World, ShippedScenario,
                          ::testing::Values("antipodal_sedan", "antipodal_bus", "antipodal_bicycle",
-                                           "antipodal_mixed", "narrow_door_50", "road_crossing"));
-
-// EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): no exact
-// collision, but at most 158 of 160 agents at their goals at once within 150 s. The last ones
-// stall close to their goals among agents already parked at theirs (pushed past the goal by a
-// passing agent, or swinging between two parked neighbours). See docs/simulation.md, "Known
-// limitation: crowds".
-INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenario, ::testing::Values("four_square_160"));
+                                           "antipodal_mixed", "four_square_160", "narrow_door_50",
+                                           "road_crossing"));
 
 // The same scenes under matrvo-pre (precomputed swept tuple-pair sums, paper Sec. 5): zero exact
 // collisions, agent-agent and agent-obstacle. Its own suite so that it fails independently of
@@ -66,19 +60,37 @@ TEST_P(ShippedScenarioPre, MatrvoPreWithoutExactCollision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(World, ShippedScenarioPre,
-                         ::testing::Values("antipodal_sedan", "antipodal_bus", "antipodal_mixed",
-                                           "narrow_door_50", "road_crossing"));
+                         ::testing::Values("antipodal_sedan", "antipodal_bus", "antipodal_bicycle",
+                                           "antipodal_mixed", "four_square_160", "narrow_door_50",
+                                           "road_crossing"));
 
-// EXPECTED TO FAIL, disabled until fixed (run with --gtest_also_run_disabled_tests): 2 colliding
-// pairs, 2 pair-ticks (50 of 50 at their goals after 58.6 s). Not a table error: at the centre
-// of the ring some 25 of the 50 bicycles are infeasible even after the horizon back-off, their
-// 0.1 m margins already overlap, and the least-penetration fallback lets outlines touch (the
-// first contact, tick 94, follows four ticks in which both agents' programs were infeasible at
-// every horizon by about 1 m/s). matrvo has the same weakness: it has no collision here, but 7
-// of 10 copies of this scene with the ring radius or preferred speed changed slightly (radius
-// 24.6 .. 25.4 m, speed 2.3 .. 2.7 m/s) collide under matrvo and 4 of 10 under matrvo-pre.
-INSTANTIATE_TEST_SUITE_P(DISABLED_World, ShippedScenarioPre,
-                         ::testing::Values("antipodal_bicycle"));
+// Zero collisions in a shipped ring must not be luck: the bicycle ring (the densest crowd at its
+// centre) with its radius and preferred speed changed slightly. With a fixed 0.1 m margin 7 of
+// these 10 copies collided under matrvo; the speed-proportional margin is meant to hold for all.
+struct RingVariant {
+    double radius, pref_speed;
+};
+
+class PerturbedBicycleRing : public ::testing::TestWithParam<RingVariant> {};
+
+TEST_P(PerturbedBicycleRing, MatrvoWithoutExactCollision) {
+    LoadedScenario base = load_scenario(kScenarios / "antipodal_bicycle.json", kShapes);
+    Scenario s = base.scenario;
+    ASSERT_EQ(s.generators.size(), 1u);
+    s.generators[0].radius = GetParam().radius;
+    s.agent_defaults.pref_speed = GetParam().pref_speed;
+    const LoadedScenario sc = prepare_scenario(s, base.file, kShapes);
+    World w(sc, WorldOptions{Method::matrvo, 2});
+    for (int t = 0; t < s.steps() && w.agents_at_goal() < w.agent_count(); ++t) w.step();
+    EXPECT_EQ(w.stats().exact_collision_ticks, 0u);
+    EXPECT_EQ(w.agents_at_goal(), w.agent_count());
+}
+
+INSTANTIATE_TEST_SUITE_P(World, PerturbedBicycleRing,
+                         ::testing::Values(RingVariant{24.6, 2.5}, RingVariant{24.9, 2.5},
+                                           RingVariant{25.2, 2.5}, RingVariant{25.4, 2.5},
+                                           RingVariant{25.0, 2.3}, RingVariant{25.0, 2.6},
+                                           RingVariant{25.0, 2.7}));
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
     // The 4.6 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m):
