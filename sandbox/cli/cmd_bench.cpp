@@ -33,6 +33,7 @@ struct BenchArgs {
     int tuples = 0;
     int steps = 50;
     double dt = 0.1;
+    int horizon_backoff = matrvo::SimParams{}.horizon_backoff;
     bool json = false;
 };
 
@@ -117,6 +118,7 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
         matrvo::SimParams p;
         p.method = m;
         p.threads = threads;
+        p.horizon_backoff = a.horizon_backoff;
         auto sim = std::make_unique<matrvo::Simulation>(p);
         for (const auto& d : defs) sim->add_agent(d);
         sim->step(a.dt);  // warm-up: scratch buffers grow, tables are built
@@ -231,6 +233,10 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--steps", args->steps, "Timed steps per run")->capture_default_str();
     sub->add_option("--scenes", args->scenes, "ring, lattice")->capture_default_str();
     sub->add_option("--dt", args->dt, "Time step (s)")->capture_default_str();
+    sub->add_option("--horizon-backoff", args->horizon_backoff,
+                    "Re-solves with halved horizons before the fallback (0: ORCA's plain fallback)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     sub->add_option("--shapes", args->shapes_dir, "Shape library directory")->capture_default_str();
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = bench(*args); });
