@@ -38,7 +38,8 @@ RoutePlanner::RoutePlanner(const std::vector<Polygon>& obstacles, double clearan
             if (orientation(prev, v, nxt) <= 0) continue;  // reflex or flat: never on a route
             corners_.push_back(v);
             const Vec2 n1 = outward_normal(prev, v), n2 = outward_normal(v, nxt);
-            const double scale = std::min(2.0, 1.0 / std::max(1e-9, std::sqrt(0.5 * (1.0 + n1.dot(n2)))));
+            const double scale =
+                std::min(2.0, 1.0 / std::max(1e-9, std::sqrt(0.5 * (1.0 + n1.dot(n2)))));
             const Vec2 node = v + clearance * scale * (n1 + n2).normalized();
             bool free = true;
             for (const Polygon& q : obstacles_) free = free && !contains_point(q, node);
@@ -88,7 +89,7 @@ bool RoutePlanner::sight_clear(const Vec2& p, const Vec2& q) const {
 }
 
 RoutePlanner::Best RoutePlanner::best(const Vec2& from, const Vec2& to,
-                                       std::vector<int>& seen_to) const {
+                                      std::vector<int>& seen_to) const {
     Best b;
     if (sight_clear(from, to)) {
         b.length = (to - from).norm();

@@ -15,7 +15,7 @@
 namespace matrvo {
 
 class RoutePlanner {
-public:
+  public:
     RoutePlanner() = default;
     // obstacles: simple polygons, either orientation; clearance > 0 (m).
     RoutePlanner(const std::vector<Polygon>& obstacles, double clearance);
@@ -42,7 +42,7 @@ public:
     bool sight_clear(const Vec2& p, const Vec2& q) const;
     const std::vector<Vec2>& nodes() const { return nodes_; }
 
-private:
+  private:
     struct Best {
         int first = -1;  // first node, -1: direct
         double length = -1.0;
@@ -53,7 +53,7 @@ private:
     std::vector<Polygon> obstacles_;  // counter-clockwise
     std::vector<Vec2> nodes_;
     std::vector<Vec2> corners_;  // the convex corners (sight_clear)
-    std::vector<double> dist_;  // nodes_ x nodes_, row-major; infinity when disconnected
+    std::vector<double> dist_;   // nodes_ x nodes_, row-major; infinity when disconnected
 };
 
 }  // namespace matrvo

@@ -112,17 +112,17 @@ TEST(RoutePlanner, LegGrazingACornerIsNotClear) {
 
 TEST(RoutePlanner, WallWithDoorRoutesThroughTheDoor) {
     // A wall at x in [-0.25, 0.25] with a 2 m door at y in (-1, 1).
-    const std::vector<Polygon> wall{{Vec2(-0.25, 1), Vec2(0.25, 1), Vec2(0.25, 25), Vec2(-0.25, 25)},
-                                    {Vec2(-0.25, -25), Vec2(0.25, -25), Vec2(0.25, -1),
-                                     Vec2(-0.25, -1)}};
+    const std::vector<Polygon> wall{
+        {Vec2(-0.25, 1), Vec2(0.25, 1), Vec2(0.25, 25), Vec2(-0.25, 25)},
+        {Vec2(-0.25, -25), Vec2(0.25, -25), Vec2(0.25, -1), Vec2(-0.25, -1)}};
     const RoutePlanner rp(wall, 0.6);
     std::vector<int> s;
     const Vec2 from(-3, 12), to(3, 12);
     const Vec2 first = rp.next(from, to, s);
-    EXPECT_LT(first.x(), -0.25);                   // a node in front of the door
+    EXPECT_LT(first.x(), -0.25);  // a node in front of the door
     EXPECT_GT(first.y(), 0.0);
     EXPECT_LT(first.y(), 1.0);
-    EXPECT_LT(rp.route_length(from, to), 30.0);    // through the door, not round the wall ends
+    EXPECT_LT(rp.route_length(from, to), 30.0);  // through the door, not round the wall ends
 }
 
 TEST(RoutePlanner, EnclosedGoalHasNoRoute) {
