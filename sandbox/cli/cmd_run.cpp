@@ -88,6 +88,7 @@ int run(const RunArgs& a) {
                          {"skin_contact_ticks", st.skin_contact_ticks},
                          {"mean_step_ms", mean_ms},
                          {"max_step_ms", st.max_step_ms},
+                         {"table_memory_bytes", world.simulation().table_memory_bytes()},
                          {"trajectory_hash", world.trajectory_hash()}};
         std::cout << j.dump(2) << "\n";
     } else {
@@ -110,6 +111,9 @@ int run(const RunArgs& a) {
                   << " fixture-pair-ticks (gap < 2 cm; not collisions)\n"
                   << "step time:         mean " << mean_ms << " ms, max " << st.max_step_ms
                   << " ms\n";
+        if (const std::size_t bytes = world.simulation().table_memory_bytes())
+            std::cout << "tables:            " << static_cast<double>(bytes) / 1e6
+                      << " MB (ERVO sums / matrvo-pre Minkowski sums)\n";
         if (!a.record.empty()) std::cout << "trajectory:        " << a.record << "\n";
     }
     return 0;

@@ -58,6 +58,20 @@ TEST(CmdRun, JsonSummaryHasTheRequiredFields) {
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_LE(j["reached_goal"].get<int>(), 50);
     EXPECT_GE(j["mean_step_ms"].get<double>(), 0.0);
+    EXPECT_EQ(j["table_memory_bytes"], 0);  // orca has no tables
+}
+
+// matrvo-pre reports the memory of its Minkowski-sum tables; matrvo has none.
+TEST(CmdRun, ReportsTableMemory) {
+    const std::string scen = (kScenarios / "antipodal_sedan.json").string();
+    const auto pre = sandbox("run " + scen + " --method matrvo-pre --steps 2 --json");
+    const auto exact = sandbox("run " + scen + " --method matrvo --steps 2 --json");
+    ASSERT_EQ(pre.code, 0);
+    ASSERT_EQ(exact.code, 0);
+    const auto jp = nlohmann::json::parse(pre.out), je = nlohmann::json::parse(exact.out);
+    // One sedan kind: 5 x 5 tuple pairs x 72 bins of up to 16 circles; at least a circle each.
+    EXPECT_GT(jp["table_memory_bytes"].get<std::size_t>(), 25u * 72u * 24u);
+    EXPECT_EQ(je["table_memory_bytes"], 0);
 }
 
 TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
