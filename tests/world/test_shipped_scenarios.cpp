@@ -4,7 +4,10 @@
 // own tests below.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <ostream>
+#include <string>
 
 #include "scenario/scenario.hpp"
 #include "world/world.hpp"
@@ -71,6 +74,10 @@ struct RingVariant {
     double radius, pref_speed;
 };
 
+void PrintTo(const RingVariant& v, std::ostream* os) {
+    *os << "radius " << v.radius << " m, pref_speed " << v.pref_speed << " m/s";
+}
+
 class PerturbedBicycleRing : public ::testing::TestWithParam<RingVariant> {};
 
 TEST_P(PerturbedBicycleRing, MatrvoWithoutExactCollision) {
@@ -90,7 +97,16 @@ INSTANTIATE_TEST_SUITE_P(World, PerturbedBicycleRing,
                          ::testing::Values(RingVariant{24.6, 2.5}, RingVariant{24.9, 2.5},
                                            RingVariant{25.2, 2.5}, RingVariant{25.4, 2.5},
                                            RingVariant{25.0, 2.3}, RingVariant{25.0, 2.6},
-                                           RingVariant{25.0, 2.7}));
+                                           RingVariant{25.0, 2.7}),
+                         [](const ::testing::TestParamInfo<RingVariant>& info) {
+                             // e.g. radius_24_6_speed_2_5
+                             auto tenths = [](double x) {
+                                 const int t = static_cast<int>(std::lround(x * 10.0));
+                                 return std::to_string(t / 10) + "_" + std::to_string(t % 10);
+                             };
+                             return "radius_" + tenths(info.param.radius) + "_speed_" +
+                                    tenths(info.param.pref_speed);
+                         });
 
 TEST(Hallway, DiscsAndEllipsesCannotPass) {
     // The 4.6 m hallway is narrower than two discs (2 x 4.85 m) or two ellipses (2 x 2.55 m):
