@@ -364,9 +364,17 @@ struct Simulation::Impl {
         w.neighbours.resize(k);
         const std::size_t found = grid.query(a, params.neighbour_dist, w.neighbours);
         d_neigh_count[a] = static_cast<std::uint32_t>(found);
-        for (std::size_t j = 0; j < found; ++j) {
+        for (std::size_t j = 0; j < found; ++j) d_neigh[a * k + j] = w.neighbours[j].index;
+        add_agent_lines(f, a, w);
+        return n_obst;
+    }
+
+    // The agent lines of a's neighbours of this step (w.neighbours, from build_lines) at the
+    // frame's horizon, appended to w.lines. The horizon back-off calls it again after cutting
+    // w.lines back to the obstacle lines, which do not depend on the agents' horizon.
+    void add_agent_lines(const ConstraintFrame& f, std::uint32_t a, WorkerScratch& w) {
+        for (std::size_t j = 0; j < d_neigh_count[a]; ++j) {
             const std::uint32_t b = w.neighbours[j].index;
-            d_neigh[a * k + j] = b;
             if (!can_meet(d_bound[a], d_bound[b], max_relative_speed(f, a, b), params.tau))
                 continue;
             switch (params.method) {
@@ -378,7 +386,6 @@ struct Simulation::Impl {
                     break;
             }
         }
-        return n_obst;
     }
 
     double heading_after(const ConstraintFrame& f, std::uint32_t a, const Vec2& v, double dt,
@@ -442,15 +449,16 @@ struct Simulation::Impl {
         return v2;
     }
 
-    // See SimParams::horizon_backoff. The agents' horizon is halved (the obstacle horizon is
-    // kept); when every shorter horizon is infeasible too, the answer is the least-penetration
-    // point of the shortest one. n_obst is updated to the lines left in w.lines.
+    // See SimParams::horizon_backoff. The agents' horizon is halved (the obstacle horizon and
+    // the obstacle lines are kept); when every shorter horizon is infeasible too, the answer is
+    // the least-penetration point of the shortest one.
     Vec2 solve_with_shorter_horizons(const ConstraintFrame& f, std::uint32_t a, double dt,
-                                     Vec2 v, std::size_t& n_obst, WorkerScratch& w) {
+                                     Vec2 v, std::size_t n_obst, WorkerScratch& w) {
         ConstraintFrame g = f;
         for (int h = 0; h < params.horizon_backoff && !w.lp.feasible && g.tau > dt; ++h) {
             g.tau = std::max(dt, 0.5 * g.tau);
-            n_obst = build_lines(g, a, w);
+            w.lines.resize(n_obst);
+            add_agent_lines(g, a, w);
             v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
         }
         return v;
@@ -470,7 +478,7 @@ struct Simulation::Impl {
             WorkerScratch& w = scratch[wi];
             for (std::size_t i = begin; i < end; ++i) {
                 const auto a = static_cast<std::uint32_t>(i);
-                std::size_t n_obst = build_lines(f, a, w);
+                const std::size_t n_obst = build_lines(f, a, w);
                 Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
                 if (!w.lp.feasible && params.horizon_backoff > 0) {
                     ++w.shortened;
