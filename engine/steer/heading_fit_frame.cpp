@@ -63,7 +63,8 @@ double checked_turn(const ConstraintFrame& f, std::uint32_t a,
                     FrameFitScratch& scratch, int halvings) {
     if (delta == 0.0) return f.heading[a];
     const ShapeKind& k = f.kinds[f.kind[a]];
-    // Whatever the body can reach during the step: its bound plus the step's travel.
+    // Whatever the body can reach during the step: its bound plus both agents' travel in one
+    // step, and a metre to spare for neighbours whose bounds are larger than their tuples.
     const double reach = f.bound[a].r + (v.norm() + f.speed_bound[a]) * f.dt + 1.0;
     gather_pieces(f, a, neighbours, neighbour_turn_rate, reach, scratch.pieces);
     for (int i = 0; i <= halvings; ++i, delta *= 0.5)

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <string>
 #include <map>
-#include <unordered_map>
+#include <string>
 
 #include "steer/constraints_frame.hpp"
 #include "steer/ervo_table.hpp"
@@ -419,8 +418,7 @@ struct Simulation::Impl {
         }
     }
 
-    // Paper Sec. 6 (heading_fit_frame.hpp): the neighbours of this step, each with the turn it
-    // may make itself during the step, and the initial heading as the rest heading.
+    // Paper Sec. 6 (heading_fit_frame.hpp), with the initial heading as the rest heading.
     double fit_heading_of(const ConstraintFrame& f, std::uint32_t a, const Vec2& v,
                           WorkerScratch& w) const {
         const AgentSlot& s = slots[dense_slot[a]];
@@ -473,7 +471,8 @@ struct Simulation::Impl {
         const ConstraintFrame f = frame(dt);
         const std::size_t n = dense_slot.size();
         // Per-worker counters, summed after the join (no shared writes in the loop).
-        for (WorkerScratch& w : scratch) w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
+        for (WorkerScratch& w : scratch)
+            w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
         pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
             WorkerScratch& w = scratch[wi];
             for (std::size_t i = begin; i < end; ++i) {

@@ -235,10 +235,7 @@ void World::update_steering_goals() {
                                          ? std::optional<Vec2>(a.via[a.next_via])
                                          : a.goal;
         if (target && a.planner) target = a.planner->next(pos, *target, route_scratch_);
-        if (target != a.steer_goal) {
-            a.steer_goal = target;
-            sim_->set_goal(a.id, target);
-        }
+        sim_->set_goal(a.id, target);
     }
 }
 

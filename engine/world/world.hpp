@@ -88,7 +88,6 @@ private:
         std::optional<Vec2> goal;          // the final goal (at_goal)
         std::vector<Vec2> via;             // waypoints before it (ScenarioAgent::via)
         std::size_t next_via = 0;          // the steering goal is via[next_via] while < size
-        std::optional<Vec2> steer_goal;    // what the steering was last given
         const RoutePlanner* planner = nullptr;  // none without obstacles
         double goal_radius = 0.5;
         void* body = nullptr;  // b2Body*, kept opaque so that Box2D stays out of this header
