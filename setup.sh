@@ -11,9 +11,12 @@ mode=${1:-build}
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 
+# Every Debian package the build, the tests and the tools use; the one list (.ci/run checks it
+# against the headers the compiler actually read and the programs the tests call).
 packages=(cmake g++ ninja-build pkg-config libbox2d-dev libeigen3-dev libcgal-dev libsdl2-dev
-          libimgui-dev libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev
-          nlohmann-json3-dev libstb-dev libcli11-dev fonts-dejavu-core)
+          libimgui-dev libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
+          nlohmann-json3-dev libstb-dev libcli11-dev fonts-dejavu-core
+          xvfb xauth xdotool clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
