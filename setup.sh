@@ -4,10 +4,16 @@
 #   ./setup.sh run    build, then run the main job on the shipped default (see README)
 #   ./setup.sh test   build, then run every test with ctest
 #   ./setup.sh build  build only
+#   ./setup.sh deps   install the missing packages only
+#   ./setup.sh packages | programs   print the Debian packages / the programs the tests call
 # Environment: BUILD_DIR (default build), JOBS (default: number of cores), CMAKE_ARGS.
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-build}
+case "$mode" in
+  run | test | build | deps | packages | programs) ;;
+  *) echo "usage: ./setup.sh [run|test|build|deps|packages|programs]" >&2; exit 2 ;;
+esac
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 
@@ -17,6 +23,12 @@ packages=(cmake g++ ninja-build pkg-config libbox2d-dev libeigen3-dev libcgal-de
           libimgui-dev libosmesa6-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
           nlohmann-json3-dev libstb-dev libcli11-dev fonts-dejavu-core
           xvfb xauth xdotool clang libclang-rt-14-dev)
+# Programs the tests and CI call by name (each from one of the packages above).
+programs=(cmake ninja c++ pkg-config xvfb-run xauth xdotool clang++)
+case "$mode" in
+  packages) printf '%s\n' "${packages[@]}"; exit 0 ;;
+  programs) printf '%s\n' "${programs[@]}"; exit 0 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -32,6 +44,8 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+[[ $mode == deps ]] && exit 0
 
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
 cmake --build "$BUILD_DIR" -j "$JOBS"
@@ -54,5 +68,4 @@ case "$mode" in
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
     ;;
-  *) echo "usage: ./setup.sh [run|test|build]" >&2; exit 2 ;;
 esac
