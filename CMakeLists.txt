@@ -18,6 +18,21 @@ set(MATRVO_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 add_library(matrvo_warnings INTERFACE)
 target_compile_options(matrvo_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${MATRVO_WERROR}>:-Werror>)
+# Fuzzing (docs/fuzzing.md): libFuzzer needs clang; every target is built with coverage
+# instrumentation (fuzzer-no-link) on top of ASan + UBSan, so that one build serves both the
+# sanitizer test run and the fuzz targets (tests/fuzz, linked with -fsanitize=fuzzer).
+option(MATRVO_FUZZ "Build the libFuzzer targets (clang only; implies MATRVO_SANITIZE)" OFF)
+if(MATRVO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MATRVO_FUZZ needs clang++ (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with CXX=clang++")
+  endif()
+  if(NOT MATRVO_SANITIZE)
+    message(STATUS "MATRVO_FUZZ: turning MATRVO_SANITIZE on")
+    set(MATRVO_SANITIZE ON CACHE BOOL "Build with -fsanitize=address,undefined" FORCE)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(MATRVO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

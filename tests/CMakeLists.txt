@@ -2,7 +2,8 @@ include(GoogleTest)
 # One test executable per layer: tests/<layer>/*.cpp -> test_<layer>.
 set(MATRVO_TEST_DEFS MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}"
     MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}" MATRVO_SANDBOX_EXE="$<TARGET_FILE:sandbox>"
-    MATRVO_TEST_TMP_BASE="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    MATRVO_TEST_TMP_BASE="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    MATRVO_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 function(matrvo_test layer)
@@ -46,3 +47,32 @@ add_executable(diag_first_collision ${CMAKE_CURRENT_SOURCE_DIR}/diag/diag_first_
 target_link_libraries(diag_first_collision PRIVATE matrvo_engine matrvo_warnings)
 target_compile_definitions(diag_first_collision PRIVATE ${MATRVO_TEST_DEFS})
 set_target_properties(diag_first_collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# libFuzzer targets (MATRVO_FUZZ, clang only; docs/fuzzing.md). Each runs as a ctest labelled
+# `fuzz` for a bounded time on a fresh copy of its seed corpus in the build tree.
+if(MATRVO_FUZZ)
+  set(MATRVO_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz ctest runs its target")
+  set(fuzz_targets fuzz_shape fuzz_scenario)
+  if(TARGET matrvo_frontend)
+    list(APPEND fuzz_targets fuzz_session)
+  endif()
+  foreach(t ${fuzz_targets})
+    add_executable(${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${t}.cpp)
+    target_link_libraries(${t} PRIVATE matrvo_engine matrvo_warnings)
+    target_compile_definitions(${t} PRIVATE ${MATRVO_TEST_DEFS})
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+    string(REPLACE "fuzz_" "" name ${t})
+    add_test(NAME ${t}
+      COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${t}>
+              -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name}
+              -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.dict
+              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${name}
+              -DSECONDS=${MATRVO_FUZZ_SECONDS}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
+    set_tests_properties(${t} PROPERTIES LABELS fuzz TIMEOUT 900)
+  endforeach()
+  if(TARGET fuzz_session)
+    target_link_libraries(fuzz_session PRIVATE matrvo_frontend)
+  endif()
+endif()
