@@ -50,10 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const matrvo::InputError&) {
         return 0;
     }
-    // The first few bytes choose the CTMAT options the CLI exposes (--phi, --max-tuples).
+    // The Gamma threshold of the CLI's --phi, chosen from the input size. --max-tuples is left
+    // at 0: merging tuples down to a cap costs seconds per input under the sanitizers.
     matrvo::CtmatOptions options;
     options.phi = 0.25 + 0.25 * static_cast<double>(size % 7);
-    options.max_tuples = static_cast<int>(size % 5) * 2;
     check_containment(matrvo::make_shape_model(def, options));
     return 0;
 }
