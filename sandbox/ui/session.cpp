@@ -2,10 +2,13 @@
 
 #include <SDL.h>
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
@@ -20,6 +23,9 @@ Vec2 read_point(const json& j, const std::string& file, const std::string& where
         throw InputError(file, where, "expected [x, y]");
     const Vec2 p(j[0].get<double>(), j[1].get<double>());
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) throw InputError(file, where, "not finite");
+    // Pixels and scene metres both become float ImGui coordinates.
+    if (std::abs(p.x()) > 1e6 || std::abs(p.y()) > 1e6)
+        throw InputError(file, where, "out of range (|x|, |y| <= 1e6)");
     return p;
 }
 
@@ -47,9 +53,24 @@ Target read_target(const json& j, const std::string& file, const std::string& wh
     return t;
 }
 
+// A script's time, wait and frame counts stay below an hour of replay (30 frames per second).
+constexpr double kMaxSeconds = 3600.0;
+constexpr int kMaxFrames = 30 * 3600;
+
 template <class T>
-T get_or(const json& j, const char* key, T dflt, const std::string& file, const std::string& where) {
+T get_or(const json& j, const char* key, T dflt, const std::string& file,
+         const std::string& where) {
     if (!j.contains(key)) return dflt;
+    if constexpr (std::is_same_v<T, int>) {
+        // get<int>() casts a float or a 64-bit value without a range check.
+        const json& v = j[key];
+        if (!v.is_number_integer())
+            throw InputError(file, where + "/" + key, "expected an integer");
+        if (v.is_number_unsigned()
+                ? v.get<std::uint64_t>() > std::uint64_t(INT_MAX)
+                : v.get<std::int64_t>() < INT_MIN || v.get<std::int64_t>() > INT_MAX)
+            throw InputError(file, where + "/" + key, "integer out of range");
+    }
     try {
         return j[key].get<T>();
     } catch (const json::exception&) {
@@ -64,9 +85,12 @@ SessionStep parse_step(const json& j, const std::string& file, const std::string
     const std::string type = j["type"].get<std::string>();
     using K = SessionStep::Kind;
     static const std::pair<const char*, K> kinds[] = {
-        {"move", K::move}, {"press", K::press}, {"release", K::release}, {"click", K::click},
-        {"drag", K::drag}, {"wheel", K::wheel}, {"key", K::key}, {"text", K::text},
-        {"wait", K::wait}, {"screenshot", K::screenshot}, {"save", K::save}};
+        {"move", K::move},       {"press", K::press},
+        {"release", K::release}, {"click", K::click},
+        {"drag", K::drag},       {"wheel", K::wheel},
+        {"key", K::key},         {"text", K::text},
+        {"wait", K::wait},       {"screenshot", K::screenshot},
+        {"save", K::save}};
     SessionStep s;
     bool known = false;
     for (const auto& [name, k] : kinds)
@@ -81,17 +105,25 @@ SessionStep parse_step(const json& j, const std::string& file, const std::string
                              "screenshot, save)");
     if (j.contains("t")) {
         const double t = get_or<double>(j, "t", 0.0, file, where);
-        if (!std::isfinite(t) || t < 0) throw InputError(file, where + "/t", "must be >= 0");
+        if (!std::isfinite(t) || t < 0 || t > kMaxSeconds)
+            throw InputError(file, where + "/t", "must be in [0, 3600] s");
         s.at = t;
     }
     s.button = get_or<int>(j, "button", 0, file, where);
-    if (s.button < 0 || s.button > 2) throw InputError(file, where + "/button", "must be 0, 1 or 2");
+    if (s.button < 0 || s.button > 2)
+        throw InputError(file, where + "/button", "must be 0, 1 or 2");
     switch (s.kind) {
-        case K::move: case K::press: case K::release: case K::click: case K::wheel:
+        case K::move:
+        case K::press:
+        case K::release:
+        case K::click:
+        case K::wheel:
             s.target = read_target(j, file, where);
             if (s.kind == K::move && s.target.space == Target::Space::none)
                 throw InputError(file, where, "move needs scene, screen or widget");
             s.amount = get_or<double>(j, "delta", 1.0, file, where);
+            if (!(std::abs(s.amount) <= 1000.0))
+                throw InputError(file, where + "/delta", "must be in [-1000, 1000]");
             break;
         case K::drag:
             if (!j.contains("from") || !j.contains("to"))
@@ -120,6 +152,8 @@ SessionStep parse_step(const json& j, const std::string& file, const std::string
             s.amount = get_or<double>(j, "seconds", 0.0, file, where);
             if (s.frames < 0 || s.amount < 0 || !std::isfinite(s.amount))
                 throw InputError(file, where, "wait must be >= 0");
+            if (s.frames > kMaxFrames || s.amount > kMaxSeconds)
+                throw InputError(file, where, "wait must be at most 3600 s (108000 frames)");
             break;
         case K::screenshot:
             s.text = get_or<std::string>(j, "name", "", file, where);
@@ -140,7 +174,7 @@ Session parse_session(const std::string& text, const std::string& file) {
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e999)
         throw InputError(file, "", std::string("not valid JSON: ") + e.what());
     }
     const json* events = &j;
@@ -178,10 +212,25 @@ void SessionRecorder::add(const InputEvent& e, double time) {
     j["t"] = std::round(time * 1000.0) / 1000.0;
     const auto screen = [&] { j["screen"] = {e.screen.x(), e.screen.y()}; };
     switch (e.kind) {
-        case InputKind::mouse_move: j["type"] = "move"; screen(); break;
-        case InputKind::mouse_down: j["type"] = "press"; j["button"] = e.button; screen(); break;
-        case InputKind::mouse_up: j["type"] = "release"; j["button"] = e.button; screen(); break;
-        case InputKind::wheel: j["type"] = "wheel"; j["delta"] = e.wheel; screen(); break;
+        case InputKind::mouse_move:
+            j["type"] = "move";
+            screen();
+            break;
+        case InputKind::mouse_down:
+            j["type"] = "press";
+            j["button"] = e.button;
+            screen();
+            break;
+        case InputKind::mouse_up:
+            j["type"] = "release";
+            j["button"] = e.button;
+            screen();
+            break;
+        case InputKind::wheel:
+            j["type"] = "wheel";
+            j["delta"] = e.wheel;
+            screen();
+            break;
         case InputKind::key_down:
             j["type"] = "key";
             j["key"] = key_name(e.key);
@@ -189,8 +238,12 @@ void SessionRecorder::add(const InputEvent& e, double time) {
             if (e.shift) j["shift"] = true;
             if (e.alt) j["alt"] = true;
             break;
-        case InputKind::key_up: return;  // a "key" step presses and releases
-        case InputKind::text: j["type"] = "text"; j["text"] = e.text; break;
+        case InputKind::key_up:
+            return;  // a "key" step presses and releases
+        case InputKind::text:
+            j["type"] = "text";
+            j["text"] = e.text;
+            break;
     }
     events_.push_back(j.dump());
 }
