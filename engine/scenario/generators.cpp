@@ -1,6 +1,8 @@
 #include "scenario/generators.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "geometry/input_error.hpp"
 
@@ -75,10 +77,50 @@ void lattice(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent
         }
 }
 
+// The bounding discs placed so far, hashed on a uniform grid of cells at least as wide as the
+// largest clearance test (2 r_max + 0.1), so that a candidate is tested against the discs of the
+// 3 x 3 cells around it only: the same answer as testing every disc, in time independent of
+// the group's size.
+class PlacedDiscs {
+  public:
+    PlacedDiscs(const Vec2& origin, double cell) : origin_(origin), cell_(cell) {}
+    bool clear(const Vec2& p, double r) const {
+        const auto [cx, cy] = cell_of(p);
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy) {
+                const auto it = cells_.find(key(cx + dx, cy + dy));
+                if (it == cells_.end()) continue;
+                for (const std::size_t k : it->second)
+                    if ((p - discs_[k].first).norm() < r + discs_[k].second + 0.1) return false;
+            }
+        return true;
+    }
+    void add(const Vec2& p, double r) {
+        const auto [cx, cy] = cell_of(p);
+        cells_[key(cx, cy)].push_back(discs_.size());
+        discs_.emplace_back(p, r);
+    }
+
+  private:
+    std::pair<std::int64_t, std::int64_t> cell_of(const Vec2& p) const {
+        return {static_cast<std::int64_t>(std::floor((p.x() - origin_.x()) / cell_)),
+                static_cast<std::int64_t>(std::floor((p.y() - origin_.y()) / cell_))};
+    }
+    static std::uint64_t key(std::int64_t x, std::int64_t y) {
+        return (static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y & 0xffffffff);
+    }
+    Vec2 origin_;
+    double cell_;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+    std::vector<std::pair<Vec2, double>> discs_;
+};
+
 void box(const Generator& g, const AgentParams& d, const ShapeSet& shapes, std::uint64_t seed,
          const std::string& file, const std::string& where, std::vector<ScenarioAgent>& out) {
     SplitMix64 rng{seed};
-    std::vector<std::pair<Vec2, double>> placed;  // bounding discs of this group
+    double r_max = 0.0;
+    for (const std::string& shape : g.shapes) r_max = std::max(r_max, shape_radius(shapes, shape));
+    PlacedDiscs placed(g.min, 2.0 * r_max + 0.1);  // bounding discs of this group
     for (int k = 0; k < g.count; ++k) {
         const std::string& shape = g.shapes[static_cast<std::size_t>(k) % g.shapes.size()];
         const double r = shape_radius(shapes, shape);
@@ -87,14 +129,12 @@ void box(const Generator& g, const AgentParams& d, const ShapeSet& shapes, std::
         for (int attempt = 0; attempt < 2000 && !ok; ++attempt) {
             p = Vec2(g.min.x() + r + (g.max.x() - g.min.x() - 2 * r) * rng.uniform01(),
                      g.min.y() + r + (g.max.y() - g.min.y() - 2 * r) * rng.uniform01());
-            ok = true;
-            for (const auto& [q, rq] : placed)
-                if ((p - q).norm() < r + rq + 0.1) { ok = false; break; }
+            ok = placed.clear(p, r);
         }
         if (!ok || g.max.x() - g.min.x() < 2 * r || g.max.y() - g.min.y() < 2 * r)
             throw InputError(file, where, "box too small to place " + std::to_string(g.count) +
                                               " agents without overlap");
-        placed.emplace_back(p, r);
+        placed.add(p, r);
         out.push_back(make_agent(g, d, k, p, p + (g.goal_min - g.min)));
     }
 }

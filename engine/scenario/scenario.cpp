@@ -1,16 +1,22 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/limits.hpp"
+#include "geometry/outline_check.hpp"
 #include "scenario/generators.hpp"
 #include "shape/shape_file.hpp"
+#include "world/broad_phase.hpp"
 #include "world/convex_decomposition.hpp"
 #include "world/exact_contact.hpp"
 
@@ -18,6 +24,13 @@ namespace matrvo {
 namespace {
 
 using nlohmann::json;
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
 
 // ---------------------------------------------------------------- reading with JSON paths ----
 
@@ -36,34 +49,50 @@ struct Reader {
             if (!known) fail(path + "/" + key, "unknown field");
         }
     }
-    double number(const json& j, const std::string& path) const {
+    // A finite number with |value| <= max_abs (limits.hpp); `unit` completes the message.
+    double number(const json& j, const std::string& path, double max_abs = limits::kMaxCoordinate,
+                  const char* unit = "m") const {
         if (!j.is_number()) fail(path, "expected a number");
         const double v = j.get<double>();
         if (!std::isfinite(v)) fail(path, "not a finite number");
+        if (std::abs(v) > max_abs)
+            fail(path, fmt(v) + " is out of range (|value| <= " + fmt(max_abs) + " " + unit + ")");
         return v;
     }
-    double number(const json& obj, const char* key, const std::string& path, double dflt) const {
-        return obj.contains(key) ? number(obj[key], path + "/" + key) : dflt;
+    double number(const json& obj, const char* key, const std::string& path, double dflt,
+                  double max_abs = limits::kMaxCoordinate, const char* unit = "m") const {
+        return obj.contains(key) ? number(obj[key], path + "/" + key, max_abs, unit) : dflt;
     }
-    double positive(const json& obj, const char* key, const std::string& path, double dflt) const {
-        const double v = number(obj, key, path, dflt);
+    // 0 < value <= max.
+    double positive(const json& obj, const char* key, const std::string& path, double dflt,
+                    double max, const char* unit) const {
+        const double v = number(obj, key, path, dflt, max, unit);
         if (!(v > 0.0)) fail(path + "/" + key, "must be > 0");
         return v;
     }
-    double non_negative(const json& obj, const char* key, const std::string& path,
-                        double dflt) const {
-        const double v = number(obj, key, path, dflt);
+    // 0 <= value <= max.
+    double non_negative(const json& obj, const char* key, const std::string& path, double dflt,
+                        double max, const char* unit) const {
+        const double v = number(obj, key, path, dflt, max, unit);
         if (!(v >= 0.0)) fail(path + "/" + key, "must be >= 0");
         return v;
     }
-    int integer(const json& obj, const char* key, const std::string& path, int dflt, int lo) const {
+    // lo <= value <= hi, an integer (2.0 and 1e3 are not).
+    int integer(const json& obj, const char* key, const std::string& path, int dflt, int lo,
+                int hi) const {
         if (!obj.contains(key)) return dflt;
         const json& j = obj[key];
         const std::string p = path + "/" + key;
         if (!j.is_number_integer()) fail(p, "expected an integer");
-        const auto v = j.get<long long>();
-        if (v < lo || v > 10'000'000) fail(p, "out of range (" + std::to_string(lo) + "..1e7)");
-        return static_cast<int>(v);
+        // nlohmann holds non-negative integers as unsigned: compare them as such, since 2^63 and
+        // above would wrap to a negative long long.
+        const bool fits =
+            j.is_number_unsigned()
+                ? (lo <= 0 || j.get<std::uint64_t>() >= static_cast<std::uint64_t>(lo)) &&
+                      j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi)
+                : j.get<long long>() >= lo && j.get<long long>() <= hi;
+        if (!fits) fail(p, "out of range (" + std::to_string(lo) + ".." + std::to_string(hi) + ")");
+        return static_cast<int>(j.get<long long>());
     }
     std::string string(const json& obj, const char* key, const std::string& path,
                        const std::string& dflt) const {
@@ -93,11 +122,14 @@ HeadingPolicy parse_policy(const Reader& r, const std::string& s, const std::str
 AgentParams parse_params(const Reader& r, const json& j, const std::string& path,
                          const AgentParams& base) {
     AgentParams p = base;
-    p.max_speed = r.positive(j, "max_speed", path, base.max_speed);
-    p.pref_speed = r.positive(j, "pref_speed", path, base.pref_speed);
-    p.responsibility = r.positive(j, "responsibility", path, base.responsibility);
-    p.goal_radius = r.positive(j, "goal_radius", path, base.goal_radius);
-    p.max_turn_rate = r.positive(j, "max_turn_rate", path, base.max_turn_rate);
+    p.max_speed = r.positive(j, "max_speed", path, base.max_speed, limits::kMaxSpeed, "m/s");
+    p.pref_speed = r.positive(j, "pref_speed", path, base.pref_speed, limits::kMaxSpeed, "m/s");
+    p.responsibility = r.positive(j, "responsibility", path, base.responsibility,
+                                  limits::kMaxResponsibility, "(a share)");
+    p.goal_radius =
+        r.positive(j, "goal_radius", path, base.goal_radius, limits::kMaxCoordinate, "m");
+    p.max_turn_rate =
+        r.positive(j, "max_turn_rate", path, base.max_turn_rate, limits::kMaxTurnRate, "rad/s");
     if (j.contains("heading_policy"))
         p.heading_policy = parse_policy(r, r.string(j, "heading_policy", path, ""),
                                         path + "/heading_policy");
@@ -124,12 +156,29 @@ ScenarioAgent parse_agent(const Reader& r, const json& j, const std::string& pat
     if (!j.contains("shape")) r.fail(path + "/shape", "missing");
     a.shape = r.string(j, "shape", path, "");
     a.position = r.vec2(j, "position", path);
-    a.heading = r.number(j, "heading", path, 0.0);
+    a.heading = r.number(j, "heading", path, 0.0, limits::kMaxHeading, "rad");
     if (j.contains("goal") && !j["goal"].is_null()) a.goal = r.vec2(j["goal"], path + "/goal");
     a.via = parse_via(r, j, path);
     if (!a.via.empty() && !a.goal) r.fail(path + "/via", "waypoints need a goal");
     a.params = parse_params(r, j, path, defaults);
     return a;
+}
+
+// Explicit plus generated agents within limits::kMaxAgents, checked before anything is expanded
+// (a 1e5 x 1e5 lattice is refused here, not after allocating it).
+void check_agent_count(const Reader& r, const Scenario& s) {
+    long long total = static_cast<long long>(s.agents.size());
+    std::string where = "/agents";
+    for (std::size_t i = 0; i < s.generators.size(); ++i) {
+        const Generator& g = s.generators[i];
+        const bool grid = g.kind == GeneratorKind::lattice;
+        total += grid ? static_cast<long long>(g.rows) * g.cols : g.count;
+        where = "/generators/" + std::to_string(i) + (grid ? "/rows" : "/count");
+        if (total > limits::kMaxAgents) break;
+    }
+    if (total > limits::kMaxAgents)
+        r.fail(where, "the scenario would have " + std::to_string(total) +
+                          " agents or more; the limit is " + std::to_string(limits::kMaxAgents));
 }
 
 std::vector<std::string> parse_shapes(const Reader& r, const json& j, const std::string& path) {
@@ -151,32 +200,32 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
     if (type == "ring") {
         r.expect_object(j, path, {"type", "shapes", "count", "center", "radius", "params", "via"});
         g.kind = GeneratorKind::ring;
-        g.count = r.integer(j, "count", path, 0, 1);
+        g.count = r.integer(j, "count", path, 0, 1, limits::kMaxAgents);
         g.center = r.vec2(j, "center", path, Vec2::Zero());
-        g.radius = r.positive(j, "radius", path, 0.0);
+        g.radius = r.positive(j, "radius", path, 0.0, limits::kMaxCoordinate, "m");
     } else if (type == "two_streams") {
         r.expect_object(j, path,
                         {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params", "via"});
         g.kind = GeneratorKind::two_streams;
-        g.count = r.integer(j, "count", path, 0, 2);
+        g.count = r.integer(j, "count", path, 0, 2, limits::kMaxAgents);
         g.center = r.vec2(j, "center", path, Vec2::Zero());
-        g.spacing = r.positive(j, "spacing", path, 0.0);
-        g.offset = r.positive(j, "offset", path, 0.0);
-        g.rows = r.integer(j, "rows", path, 0, 0);
+        g.spacing = r.positive(j, "spacing", path, 0.0, limits::kMaxCoordinate, "m");
+        g.offset = r.positive(j, "offset", path, 0.0, limits::kMaxCoordinate, "m");
+        g.rows = r.integer(j, "rows", path, 0, 0, limits::kMaxAgents);
     } else if (type == "lattice") {
         r.expect_object(j, path,
                         {"type", "shapes", "rows", "cols", "origin", "spacing", "goal_offset",
                          "params", "via"});
         g.kind = GeneratorKind::lattice;
-        g.rows = r.integer(j, "rows", path, 0, 1);
-        g.cols = r.integer(j, "cols", path, 0, 1);
+        g.rows = r.integer(j, "rows", path, 0, 1, limits::kMaxAgents);
+        g.cols = r.integer(j, "cols", path, 0, 1, limits::kMaxAgents);
         g.origin = r.vec2(j, "origin", path, Vec2::Zero());
-        g.spacing = r.positive(j, "spacing", path, 0.0);
+        g.spacing = r.positive(j, "spacing", path, 0.0, limits::kMaxCoordinate, "m");
         g.goal_offset = r.vec2(j, "goal_offset", path);
     } else if (type == "box") {
         r.expect_object(j, path, {"type", "shapes", "count", "min", "max", "goal_min", "params", "via"});
         g.kind = GeneratorKind::box;
-        g.count = r.integer(j, "count", path, 0, 1);
+        g.count = r.integer(j, "count", path, 0, 1, limits::kMaxAgents);
         g.min = r.vec2(j, "min", path);
         g.max = r.vec2(j, "max", path);
         g.goal_min = r.vec2(j, "goal_min", path);
@@ -263,25 +312,29 @@ std::shared_ptr<const ShapeModel> find_shape(const std::string& name,
     throw InputError(file, where, "unknown shape '" + name + "' (looked in: " + looked + ")");
 }
 
-bool proper_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-    const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
-           d4 != 0;
+// Box2D pieces of a validated outline. The outline checks make the decomposition safe; this
+// turns a failure that slipped through them into an error naming the outline, not a crash.
+std::vector<Polygon> decompose(const Polygon& outline, const std::string& file,
+                               const std::string& where) {
+    try {
+        return convex_decomposition(outline);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, where, std::string("cannot split into convex pieces: ") + e.what());
+    }
 }
 
-void validate_obstacle(Obstacle& o, const std::string& file, const std::string& path) {
-    const double a = piece_signed_area(o.vertices);
-    if (std::abs(a) < 1e-9) throw InputError(file, path + "/vertices", "zero area");
-    const std::size_t n = o.vertices.size();
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = i + 2; k < n; ++k) {
-            if (i == 0 && k == n - 1) continue;
-            if (proper_cross(o.vertices[i], o.vertices[(i + 1) % n], o.vertices[k],
-                             o.vertices[(k + 1) % n]))
-                throw InputError(file, path + "/vertices/" + std::to_string(i),
-                                 "edge crosses edge " + std::to_string(k) + " (not simple)");
-        }
+// Every generated position and goal within limits::kMaxCoordinate (the generator's own fields
+// are, but a long block or a far goal offset can carry an agent past it).
+void check_generated(const ScenarioAgent& a, const std::string& file, const std::string& where) {
+    auto check = [&](const Vec2& p, const std::string& field) {
+        if (std::abs(p.x()) > limits::kMaxCoordinate || std::abs(p.y()) > limits::kMaxCoordinate)
+            throw InputError(file, where + field,
+                             "(" + fmt(p.x()) + ", " + fmt(p.y()) +
+                                 ") is out of range (|x|, |y| <= " + fmt(limits::kMaxCoordinate) +
+                                 " m)");
+    };
+    check(a.position, "/position");
+    if (a.goal) check(*a.goal, "/goal");
 }
 
 bool point_in_polygon(const Polygon& poly, const Vec2& p) {
@@ -346,24 +399,37 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
                                        "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
                                        "horizon_backoff", "via_radius"});
-        s.tau = r.positive(p, "tau", "/params", s.tau);
-        s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
-        s.neighbour_dist = r.positive(p, "neighbour_dist", "/params", s.neighbour_dist);
-        s.max_neighbours = r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0);
-        s.time_step = r.positive(p, "time_step", "/params", s.time_step);
-        s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0);
-        s.ctmat_margin = r.non_negative(p, "ctmat_margin", "/params", s.ctmat_margin);
-        s.ctmat_margin_time =
-            r.non_negative(p, "ctmat_margin_time", "/params", s.ctmat_margin_time);
-        s.horizon_backoff = r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0);
-        s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius);
+        using namespace limits;
+        s.tau = r.positive(p, "tau", "/params", s.tau, kMaxHorizon, "s");
+        s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle, kMaxHorizon, "s");
+        s.neighbour_dist =
+            r.positive(p, "neighbour_dist", "/params", s.neighbour_dist, kMaxNeighbourDist, "m");
+        s.max_neighbours =
+            r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0, kMaxNeighbours);
+        s.time_step = r.positive(p, "time_step", "/params", s.time_step, kMaxTimeStep, "s");
+        if (s.time_step < kMinTimeStep)
+            r.fail("/params/time_step",
+                   fmt(s.time_step) + " is below the limit " + fmt(kMinTimeStep) + " s");
+        s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0, kMaxTuples);
+        s.ctmat_margin =
+            r.non_negative(p, "ctmat_margin", "/params", s.ctmat_margin, kMaxMargin, "m");
+        s.ctmat_margin_time = r.non_negative(p, "ctmat_margin_time", "/params", s.ctmat_margin_time,
+                                             kMaxHorizon, "s");
+        s.horizon_backoff =
+            r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0, kMaxHorizonBackoff);
+        s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius, kMaxCoordinate, "m");
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
         s.seed = j["seed"].get<std::uint64_t>();
     }
-    s.duration = r.positive(j, "duration", "", s.duration);
-    s.max_steps = r.integer(j, "max_steps", "", 0, 0);
+    // The tick count duration / time_step is bounded, not the duration alone.
+    s.duration =
+        r.positive(j, "duration", "", s.duration, limits::kMaxSteps * limits::kMaxTimeStep, "s");
+    if (s.duration / s.time_step > limits::kMaxSteps)
+        r.fail("/duration", fmt(s.duration) + " s at a time step of " + fmt(s.time_step) +
+                                " s is more than " + std::to_string(limits::kMaxSteps) + " ticks");
+    s.max_steps = r.integer(j, "max_steps", "", 0, 0, limits::kMaxSteps);
     if (j.contains("agent_defaults")) {
         r.expect_object(j["agent_defaults"], "/agent_defaults", {MATRVO_PARAM_KEYS});
         s.agent_defaults = parse_params(r, j["agent_defaults"], "/agent_defaults", AgentParams{});
@@ -387,10 +453,23 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
             }
             s.generators.push_back(std::move(gen));
         }
-    if (const json* o = list("obstacles"))
-        for (std::size_t i = 0; i < o->size(); ++i)
-            s.obstacles.push_back(parse_obstacle(r, (*o)[i], "/obstacles/" + std::to_string(i)));
+    if (const json* o = list("obstacles")) {
+        if (o->size() > static_cast<std::size_t>(limits::kMaxObstacles))
+            r.fail("/obstacles", std::to_string(o->size()) + " obstacles; the limit is " +
+                                     std::to_string(limits::kMaxObstacles));
+        std::size_t vertices = 0;
+        for (std::size_t i = 0; i < o->size(); ++i) {
+            const std::string path = "/obstacles/" + std::to_string(i);
+            s.obstacles.push_back(parse_obstacle(r, (*o)[i], path));
+            vertices += s.obstacles.back().vertices.size();
+            if (vertices > static_cast<std::size_t>(limits::kMaxObstacleVertices))
+                r.fail(path + "/vertices", "the obstacles have more than " +
+                                               std::to_string(limits::kMaxObstacleVertices) +
+                                               " vertices together (the limit)");
+        }
+    }
     if (s.agents.empty() && s.generators.empty()) r.fail("/agents", "the scenario has no agents");
+    check_agent_count(r, s);
     return s;
 }
 
@@ -471,18 +550,21 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
         for (std::size_t k = 0; k < gen.size(); ++k) {
             out.agents.push_back(gen[k]);
             where.push_back(path + " (agent " + std::to_string(k) + ")");
+            check_generated(gen[k], f, where.back());
         }
     }
     // Obstacles: simple polygons, stored CCW.
     std::vector<std::vector<Polygon>> obstacle_pieces;
     for (std::size_t i = 0; i < out.scenario.obstacles.size(); ++i) {
         Obstacle& o = out.scenario.obstacles[i];
-        validate_obstacle(o, f, "/obstacles/" + std::to_string(i));
-        obstacle_pieces.push_back(convex_decomposition(o.vertices));
+        const std::string path = "/obstacles/" + std::to_string(i) + "/vertices";
+        check_outline(o.vertices, f, path);
+        obstacle_pieces.push_back(decompose(o.vertices, f, path));
     }
     // Exact outlines at the start: inside an obstacle, or overlapping another agent.
     std::map<std::string, std::vector<Polygon>> local_pieces;
-    for (const auto& [name, model] : out.shapes) local_pieces[name] = convex_decomposition(model->outline);
+    for (const auto& [name, model] : out.shapes)
+        local_pieces[name] = decompose(model->outline, f, "shape '" + name + "'");
     std::vector<std::vector<Polygon>> placed(out.agents.size());
     std::vector<double> reach(out.agents.size());
     for (std::size_t i = 0; i < out.agents.size(); ++i) {
@@ -502,24 +584,21 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
                                      "waypoint inside obstacle " + std::to_string(k));
         }
     }
-    for (std::size_t i = 0; i < out.agents.size(); ++i)
-        for (std::size_t k = i + 1; k < out.agents.size(); ++k) {
-            if ((out.agents[i].position - out.agents[k].position).norm() > reach[i] + reach[k])
-                continue;
-            if (outlines_overlap(placed[i], placed[k]))
-                throw InputError(f, where[k] + "/position",
-                                 "overlaps " + where[i] + " at the start");
-        }
+    // Candidate pairs by a sweep over bounding discs (not all n^2 pairs), in (i, k) order.
+    std::vector<Vec2> centres;
+    for (const ScenarioAgent& a : out.agents) centres.push_back(a.position);
+    std::vector<std::pair<int, int>> pairs;
+    BroadPhase().pairs(centres, reach, 0.0, pairs);
+    for (const auto& [i, k] : pairs)
+        if (outlines_overlap(placed[i], placed[k]))
+            throw InputError(f, where[k] + "/position", "overlaps " + where[i] + " at the start");
     return out;
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file,
                              const std::filesystem::path& fallback_shapes_dir) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string(), "", "cannot open file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return prepare_scenario(parse_scenario(ss.str(), file.string()), file, fallback_shapes_dir);
+    return prepare_scenario(parse_scenario(read_input_file(file), file.string()), file,
+                            fallback_shapes_dir);
 }
 
 void save_scenario(const Scenario& s, const std::filesystem::path& file) {

@@ -8,6 +8,9 @@
 #include <system_error>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/limits.hpp"
+#include "geometry/outline_check.hpp"
 #include "geometry/polygon.hpp"
 #include "shape/ctmat_builder.hpp"
 #include "shape/proxies.hpp"
@@ -15,16 +18,12 @@
 namespace matrvo {
 namespace {
 
-// Limits that separate a plausible agent outline from a unit mistake (millimetres or
-// kilometres where metres were meant) or garbage.
-constexpr double kMaxCoordinate = 1e4;       // m; outlines live in a local frame
-constexpr double kMinDiameter = 0.01;        // m
-constexpr double kMaxDiameter = 100.0;       // m
-constexpr double kDuplicateDistance = 1e-6;  // m; closer consecutive vertices are one point
-constexpr double kMaxMass = 1e7;             // kg
-constexpr double kMaxDensity = 1e5;          // kg/m^2
-constexpr std::size_t kMaxVertices = 10000;
-constexpr std::size_t kMaxFileBytes = 16u << 20;
+using limits::kMaxShapeCoordinate;
+using limits::kMaxShapeDensity;
+using limits::kMaxShapeDiameter;
+using limits::kMaxShapeMass;
+using limits::kMaxShapeVertices;
+using limits::kMinShapeDiameter;
 
 std::string path(int i) { return "/vertices/" + std::to_string(i); }
 
@@ -59,10 +58,10 @@ Polygon read_vertices(const nlohmann::json& j, const std::string& file) {
     if (vs.size() < 3)
         throw InputError(file, "/vertices",
                          "a polygon needs at least 3 vertices, got " + std::to_string(vs.size()));
-    if (vs.size() > kMaxVertices)
+    if (vs.size() > kMaxShapeVertices)
         throw InputError(file, "/vertices",
                          "too many vertices (" + std::to_string(vs.size()) + " > " +
-                             std::to_string(kMaxVertices) + ")");
+                             std::to_string(kMaxShapeVertices) + ")");
     Polygon poly;
     poly.reserve(vs.size());
     for (std::size_t k = 0; k < vs.size(); ++k) {
@@ -73,56 +72,25 @@ Polygon read_vertices(const nlohmann::json& j, const std::string& file) {
                              std::string("expected an [x, y] pair, got ") +
                                  (v.is_array() ? "an array of " + std::to_string(v.size())
                                                : std::string(type_name(v))));
-        poly.emplace_back(read_number(v[0], file, path(i) + "/0", kMaxCoordinate),
-                          read_number(v[1], file, path(i) + "/1", kMaxCoordinate));
+        poly.emplace_back(read_number(v[0], file, path(i) + "/0", kMaxShapeCoordinate),
+                          read_number(v[1], file, path(i) + "/1", kMaxShapeCoordinate));
     }
     return poly;
 }
 
-void check_duplicates(const Polygon& poly, const std::string& file) {
-    const int n = static_cast<int>(poly.size());
-    for (int i = 1; i < n; ++i)
-        if ((poly[i] - poly[i - 1]).norm() < kDuplicateDistance)
-            throw InputError(file, path(i),
-                             "duplicate consecutive point: vertex " + std::to_string(i) +
-                                 " repeats vertex " + std::to_string(i - 1));
-    if ((poly[n - 1] - poly[0]).norm() < kDuplicateDistance)
-        throw InputError(file, path(n - 1),
-                         "the last vertex repeats the first; the polygon closes itself, "
-                         "omit the closing vertex");
-}
-
-bool all_collinear(const Polygon& poly) {
-    for (std::size_t i = 2; i < poly.size(); ++i)
-        if (orientation(poly[0], poly[1], poly[i]) != 0) return false;
-    return true;
-}
-
+// The agent-specific checks (metres, not millimetres or kilometres) after the outline checks
+// shared with obstacles.
 void check_shape(const Polygon& poly, const std::string& file) {
-    const int n = static_cast<int>(poly.size());
+    check_outline(poly, file, "/vertices");
     const double diam = diameter(poly);
-    if (diam < kMinDiameter)
+    if (diam < kMinShapeDiameter)
         throw InputError(file, "/vertices",
-                         "absurd size: diameter " + fmt(diam) +
-                             " m is below 1 cm (coordinates are metres)");
-    if (diam > kMaxDiameter)
+                         "absurd size: diameter " + fmt(diam) + " m is below " +
+                             fmt(100 * kMinShapeDiameter) + " cm (coordinates are metres)");
+    if (diam > kMaxShapeDiameter)
         throw InputError(file, "/vertices",
-                         "absurd size: diameter " + fmt(diam) +
-                             " m exceeds 100 m (coordinates are metres)");
-    if (all_collinear(poly)) throw InputError(file, "/vertices", "zero area: all vertices are collinear");
-    if (const auto e = find_self_intersection(poly)) {
-        auto edge = [n](int k) {
-            return std::to_string(k) + " (vertex " + std::to_string(k) + " to " +
-                   std::to_string((k + 1) % n) + ")";
-        };
-        throw InputError(file, path(e->second),
-                         "polygon is not simple: edge " + edge(e->first) + " and edge " +
-                             edge(e->second) + " intersect");
-    }
-    // A simple polygon far thinner than a hair is a degenerate input, not an agent.
-    const double a = area(poly);
-    if (a <= 1e-9 * diam * diam)
-        throw InputError(file, "/vertices", "zero area: the polygon area is " + fmt(a) + " m^2");
+                         "absurd size: diameter " + fmt(diam) + " m exceeds " +
+                             fmt(kMaxShapeDiameter) + " m (coordinates are metres)");
 }
 
 double read_positive(const nlohmann::json& j, const char* key, const std::string& file,
@@ -150,7 +118,6 @@ ShapeDef parse_shape(const nlohmann::json& j, const std::string& file) {
         throw InputError(file, "/name", "name contains control characters");
 
     Polygon poly = read_vertices(j, file);
-    check_duplicates(poly, file);
     check_shape(poly, file);
     if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
     def.vertices = std::move(poly);
@@ -159,9 +126,9 @@ ShapeDef parse_shape(const nlohmann::json& j, const std::string& file) {
     const bool has_density = j.contains("density") && !j["density"].is_null();
     if (has_mass && has_density)
         throw InputError(file, "/density", "give either mass or density, not both");
-    if (has_mass) def.mass = read_positive(j, "mass", file, kMaxMass, "kg");
+    if (has_mass) def.mass = read_positive(j, "mass", file, kMaxShapeMass, "kg");
     if (has_density) {
-        def.density = read_positive(j, "density", file, kMaxDensity, "kg/m^2");
+        def.density = read_positive(j, "density", file, kMaxShapeDensity, "kg/m^2");
         def.mass = def.density * area(def.vertices);
     }
     return def;
@@ -169,18 +136,10 @@ ShapeDef parse_shape(const nlohmann::json& j, const std::string& file) {
 
 ShapeDef load_shape_file(const std::filesystem::path& file) {
     const std::string name = file.string();
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) throw InputError(name, "", "file not found");
-    if (!std::filesystem::is_regular_file(file, ec)) throw InputError(name, "", "not a regular file");
-    const auto bytes = std::filesystem::file_size(file, ec);
-    if (!ec && bytes > kMaxFileBytes) throw InputError(name, "", "file too large for a shape");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(name, "", "cannot open file for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = read_input_file(file);
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text.str());
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         // (or out_of_range.406 for a number too large for a double); keep the part after the

@@ -6,9 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
 #include "scenario/scenario.hpp"
 #include "world/audit.hpp"
 
@@ -123,8 +125,11 @@ matrvo::cli::Register reg([](CLI::App& app) {
     auto args = std::make_shared<AuditArgs>();
     sub->add_option("scenario", args->scenario, "Scenario JSON file")->required();
     sub->add_option("--methods", args->methods, "Comma-separated methods to simulate");
-    sub->add_option("--steps", args->steps, "Ticks per method (default: the scenario's duration)");
-    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_option("--steps", args->steps,
+                    "Ticks per method, at least 1 (default: the scenario's duration)")
+        ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxSteps));
+    sub->add_option("--threads", args->threads, "Steering threads")
+        ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxThreads));
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = audit(*args); });
 });

@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
 #include "shape/shape_library.hpp"
 #include "steer/bench_scenes.hpp"
 #include "steer/simulation.hpp"
@@ -53,19 +55,13 @@ std::vector<std::string> split(const std::string& list) {
     return out;
 }
 
-std::vector<int> parse_ints(const std::string& list, const std::string& field, int min) {
+// A comma-separated list of integers, each within min..max (the same check as integer_in).
+std::vector<int> parse_ints(const std::string& list, const std::string& field, int min, int max) {
     std::vector<int> out;
-    for (const std::string& s : split(list)) {
-        std::size_t used = 0;
-        int v = 0;
-        try {
-            v = std::stoi(s, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != s.size()) throw InputError("", field, "'" + s + "' is not an integer");
-        if (v < min) throw InputError("", field, s + " is below the minimum " + std::to_string(min));
-        out.push_back(v);
+    for (std::string s : split(list)) {
+        if (const std::string why = matrvo::cli::integer_in(min, max)(s); !why.empty())
+            throw InputError("", field, why);
+        out.push_back(std::stoi(s));
     }
     if (out.empty()) throw InputError("", field, "empty list");
     return out;
@@ -154,11 +150,8 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
 
 int bench(const BenchArgs& a) {
     const auto methods = parse_methods(a.methods);
-    const auto agents = parse_ints(a.agents, "--agents", 1);
-    const auto threads = parse_ints(a.threads, "--threads", 1);
-    if (a.steps < 1) throw InputError("", "--steps", "must be >= 1");
-    if (a.tuples < 0) throw InputError("", "--tuples", "must be >= 0");
-    if (!(a.dt > 0)) throw InputError("", "--dt", "must be > 0");
+    const auto agents = parse_ints(a.agents, "--agents", 1, matrvo::limits::kMaxAgents);
+    const auto threads = parse_ints(a.threads, "--threads", 1, matrvo::limits::kMaxThreads);
     std::vector<std::pair<std::string, Generator>> scenes;
     for (const std::string& s : split(a.scenes)) {
         if (s == "ring") scenes.emplace_back(s, &ring);
@@ -224,18 +217,26 @@ int bench(const BenchArgs& a) {
 matrvo::cli::Register reg([](CLI::App& app) {
     auto* sub = app.add_subcommand("bench", "Steering speed per method: antipodal circle and lattice crossing");
     auto args = std::make_shared<BenchArgs>();
+    using matrvo::cli::integer_in;
+    namespace limits = matrvo::limits;
     sub->add_option("--agents", args->agents, "Comma-separated agent counts")->capture_default_str();
     sub->add_option("--methods", args->methods, "Comma-separated methods")->capture_default_str();
-    sub->add_option("--tuples", args->tuples,
-                    "Use one elongated outline (bus) with CTMAT capped at K tuples (0: mixed shapes)")
+    sub->add_option(
+           "--tuples", args->tuples,
+           "Use one elongated outline (bus) with CTMAT capped at K tuples (0: mixed shapes)")
+        ->check(integer_in(0, limits::kMaxTuples))
         ->capture_default_str();
     sub->add_option("--threads", args->threads, "Comma-separated thread counts")->capture_default_str();
-    sub->add_option("--steps", args->steps, "Timed steps per run")->capture_default_str();
+    sub->add_option("--steps", args->steps, "Timed steps per run")
+        ->check(integer_in(1, limits::kMaxSteps))
+        ->capture_default_str();
     sub->add_option("--scenes", args->scenes, "ring, lattice")->capture_default_str();
-    sub->add_option("--dt", args->dt, "Time step (s)")->capture_default_str();
+    sub->add_option("--dt", args->dt, "Time step (s)")
+        ->check(matrvo::cli::number_in(limits::kMinTimeStep, limits::kMaxTimeStep))
+        ->capture_default_str();
     sub->add_option("--horizon-backoff", args->horizon_backoff,
                     "Re-solves with halved horizons before the fallback (0: ORCA's plain fallback)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(integer_in(0, limits::kMaxHorizonBackoff))
         ->capture_default_str();
     sub->add_option("--shapes", args->shapes_dir, "Shape library directory")->capture_default_str();
     sub->add_flag("--json", args->json, "Print one JSON document");

@@ -15,10 +15,12 @@
 #include <system_error>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "cli/svg_shape.hpp"
 #include "cli/svg_writer.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
 #include "shape/ctmat_measure.hpp"
 #include "shape/shape_file.hpp"
 
@@ -43,22 +45,32 @@ struct Result {
     double build_ms = 0.0;
 };
 
-// Directories given on the command line stand for their *.json files, in name order.
-std::vector<fs::path> expand_inputs(const std::vector<std::string>& args) {
-    std::vector<fs::path> out;
-    for (const std::string& a : args) {
-        std::error_code ec;
-        if (fs::is_directory(a, ec)) {
-            std::vector<fs::path> in_dir;
-            for (const auto& e : fs::directory_iterator(a, ec))
-                if (e.path().extension() == ".json") in_dir.push_back(e.path());
-            std::sort(in_dir.begin(), in_dir.end());
-            out.insert(out.end(), in_dir.begin(), in_dir.end());
-        } else {
-            out.emplace_back(a);
-        }
-    }
-    return out;
+// A directory given on the command line stands for its *.json files, in name order; one without
+// any is an error (InputError naming it), not an empty table. Anything else is a shape file,
+// checked when it is read (a FIFO, a device: "not a regular file").
+std::vector<fs::path> shape_files(const std::string& arg) {
+    std::error_code ec;
+    if (!fs::is_directory(arg, ec)) return {fs::path(arg)};
+    std::vector<fs::path> in_dir;
+    for (const auto& e : fs::directory_iterator(arg, ec))
+        if (e.path().extension() == ".json") in_dir.push_back(e.path());
+    if (ec) throw InputError(arg, "", "cannot list the directory: " + ec.message());
+    if (in_dir.empty()) throw InputError(arg, "", "a directory without shape files (*.json)");
+    std::sort(in_dir.begin(), in_dir.end());
+    return in_dir;
+}
+
+// `--spacing`: 0 (automatic) or at least limits::kMinSampleSpacing, so that the boundary samples
+// of the largest outline stay countable.
+CLI::Validator sample_spacing() {
+    const CLI::Validator range = number_in(limits::kMinSampleSpacing, limits::kMaxShapeDiameter);
+    return CLI::Validator(
+        [range](std::string& text) -> std::string {
+            if (const std::string why = number_in(0.0, 0.0)(text); why.empty()) return {};
+            return range(text);
+        },
+        "0 or a NUMBER in [" + detail::format_number(limits::kMinSampleSpacing) + ", " +
+            detail::format_number(limits::kMaxShapeDiameter) + "]");
 }
 
 // Model build time (CTMAT + disc + ellipse). A single run of a millisecond task is noisy, so
@@ -148,7 +160,17 @@ int run_ctmat(const CtmatArgs& args) {
     ordered_json doc = {{"shapes", ordered_json::array()}};
     std::set<std::string> used_svg;
     if (!args.json) print_header();
-    for (const fs::path& file : expand_inputs(args.files)) {
+    std::vector<fs::path> files;
+    for (const std::string& arg : args.files) {
+        try {
+            const std::vector<fs::path> more = shape_files(arg);
+            files.insert(files.end(), more.begin(), more.end());
+        } catch (const InputError& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            rc = 2;
+        }
+    }
+    for (const fs::path& file : files) {
         try {
             const Result r = build(load_shape_file(file), opt);
             if (args.json)
@@ -171,20 +193,6 @@ int run_ctmat(const CtmatArgs& args) {
     return rc;
 }
 
-// CLI11's number validators let "nan" and "inf" through; these options need finite values.
-std::string finite_non_negative(const std::string& text) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        return "not a number: " + text;
-    }
-    if (used != text.size() || !std::isfinite(v)) return "not a finite number: " + text;
-    if (v < 0.0) return "must not be negative: " + text;
-    return {};
-}
-
 Register reg([](CLI::App& app) {
     auto args = std::make_shared<CtmatArgs>();
     auto* sub = app.add_subcommand(
@@ -192,15 +200,16 @@ Register reg([](CLI::App& app) {
     sub->add_option("shapes", args->files, "Shape files (JSON outlines) or directories of them")
         ->required();
     sub->add_option("--phi", args->phi, "Gamma filter threshold (paper Eq. 1)")
-        ->check(finite_non_negative)
-        ->check(CLI::PositiveNumber)
+        ->check(number_in(0.0, 1e300, /*lo_open=*/true))
         ->capture_default_str();
-    sub->add_option("--max-tuples", args->max_tuples, "Merge tuples until at most K remain (0: no cap)")
-        ->check(CLI::NonNegativeNumber)
+    sub->add_option("--max-tuples", args->max_tuples,
+                    "Merge tuples until at most K remain (0: no cap)")
+        ->check(integer_in(0, limits::kMaxTuples))
         ->capture_default_str();
     sub->add_option("--spacing", args->spacing,
-                    "Boundary sample spacing in metres (0: 2 % of the diameter)")
-        ->check(finite_non_negative)
+                    "Boundary sample spacing in metres (0: 2 % of the diameter; else at least "
+                    "1 mm)")
+        ->check(sample_spacing())
         ->capture_default_str();
     sub->add_flag("--json", args->json, "Print one JSON document instead of the table");
     sub->add_option("--svg", args->svg_dir, "Write DIR/<name>.svg per shape (DIR is created)");

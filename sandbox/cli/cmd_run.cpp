@@ -7,9 +7,12 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/limits.hpp"
 #include "scenario/scenario.hpp"
 #include "world/trajectory_recorder.hpp"
 #include "world/world.hpp"
@@ -27,11 +30,7 @@ struct RunArgs {
 };
 
 matrvo::LoadedScenario load(const RunArgs& a) {
-    std::ifstream in(a.scenario, std::ios::binary);
-    if (!in) throw matrvo::InputError(a.scenario, "", "cannot open file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    matrvo::Scenario s = matrvo::parse_scenario(ss.str(), a.scenario);
+    matrvo::Scenario s = matrvo::parse_scenario(matrvo::read_input_file(a.scenario), a.scenario);
     if (a.seed) s.seed = *a.seed;
     return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
 }
@@ -124,9 +123,15 @@ matrvo::cli::Register reg([](CLI::App& app) {
     auto args = std::make_shared<RunArgs>();
     sub->add_option("scenario", args->scenario, "Scenario JSON file")->required();
     sub->add_option("--method", args->method, "orca | ervo | matrvo (default: the scenario's)");
-    sub->add_option("--steps", args->steps, "Ticks to run (default: the scenario's duration)");
-    sub->add_option("--threads", args->threads, "Steering threads");
-    sub->add_option("--seed", args->seed, "Override the scenario's seed (generators)");
+    using matrvo::cli::integer_in;
+    namespace limits = matrvo::limits;
+    sub->add_option("--steps", args->steps,
+                    "Ticks to run, at least 1 (default: the scenario's duration)")
+        ->check(integer_in(1, limits::kMaxSteps));
+    sub->add_option("--threads", args->threads, "Steering threads")
+        ->check(integer_in(1, limits::kMaxThreads));
+    sub->add_option("--seed", args->seed, "Override the scenario's seed (generators)")
+        ->check(matrvo::cli::unsigned_integer());
     sub->add_option("--record", args->record, "Write every agent's pose per tick (CSV)");
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = run(*args); });
@@ -198,7 +203,9 @@ void frames_step(const matrvo::World& world, int tick) {
 matrvo::cli::Register frames_reg([](CLI::App& app) {
     CLI::App* run = app.get_subcommand("run");  // registered above, in this file
     run->add_option("--frames", frame_args().dir, "Write PNG frames of the run into this directory");
-    run->add_option("--every", frame_args().every, "With --frames: one frame every K ticks (default 1)");
+    run->add_option("--every", frame_args().every,
+                    "With --frames: one frame every K ticks (default 1)")
+        ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxSteps));
     run->add_option("--size", frame_args().size, "With --frames: frame size WxH (default 1280x720)");
 });
 

@@ -6,8 +6,10 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/option_checks.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
 #include "ui/app.hpp"
 #include "ui/frame_size.hpp"
 #include "ui/session.hpp"
@@ -68,11 +70,12 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--out", args->out, "Directory for screenshots (default .)");
     sub->add_option("--record-session", args->record, "Record live input to this session file");
     sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
-    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_option("--threads", args->threads, "Steering threads")
+        ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxThreads));
     sub->add_flag("--headless", args->headless, "Never open a window");
     sub->add_option("--live-frames", args->live_frames,
                     "Close the window after this many live frames (after the script)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(matrvo::cli::integer_in(0, matrvo::limits::kMaxSteps));
     sub->callback([args] { matrvo::cli::exit_code() = run_edit(*args); });
 });
 

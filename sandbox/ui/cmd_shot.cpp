@@ -4,11 +4,13 @@
 #include <ctime>
 #include <iostream>
 
+#include "cli/option_checks.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
+#include "render/scene_view.hpp"
 #include "ui/app.hpp"
 #include "ui/frame_size.hpp"
-#include "render/scene_view.hpp"
 
 namespace {
 
@@ -54,8 +56,6 @@ void apply_layers(const std::string& list, matrvo::render::Layers& L) {
 int run_shot(const ShotArgs& a) {
     using namespace matrvo;
     const auto [w, h] = ui::parse_frame_size(a.size);
-    if (a.steps < 0) throw InputError("", "--step", "must be >= 0");
-    if (a.repeat < 1) throw InputError("", "--repeat", "must be >= 1");
     const std::filesystem::path out = a.out;
     if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
         throw InputError(out.string(), "--out", "directory does not exist");
@@ -106,10 +106,16 @@ matrvo::cli::Register reg([](CLI::App& app) {
     auto* sub = app.add_subcommand("shot", "Render one picture of a scenario (off-screen)");
     sub->add_option("scenario", args->scenario, "Scenario JSON")->required();
     sub->add_option("--out", args->out, "PNG file to write")->required();
-    sub->add_option("--step", args->steps, "Simulation steps before the picture (default 0)");
+    using matrvo::cli::integer_in;
+    namespace limits = matrvo::limits;
+    sub->add_option("--step", args->steps,
+                    "Simulation steps before the picture (default 0: the initial state)")
+        ->check(integer_in(0, limits::kMaxSteps));
     sub->add_option("--size", args->size, "Frame size WxH (default 1280x720)");
-    sub->add_option("--repeat", args->repeat, "Render this many frames and report the mean time");
-    sub->add_option("--threads", args->threads, "Steering threads");
+    sub->add_option("--repeat", args->repeat, "Render this many frames and report the mean time")
+        ->check(integer_in(1, limits::kMaxRepeat));
+    sub->add_option("--threads", args->threads, "Steering threads")
+        ->check(integer_in(1, limits::kMaxThreads));
     sub->add_option("--layers", args->layers,
                     "Comma-separated layers to draw (outlines, tuples, medial_axis, discs, "
                     "ellipses, goals, velocities, trails, grid)");

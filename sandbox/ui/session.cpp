@@ -9,6 +9,7 @@
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
 
 namespace matrvo::ui {
 namespace {
@@ -157,11 +158,7 @@ Session parse_session(const std::string& text, const std::string& file) {
 }
 
 Session load_session(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string(), "", "cannot open session file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_session(ss.str(), file.string());
+    return parse_session(read_input_file(file), file.string());
 }
 
 int key_from_name(const std::string& name) {

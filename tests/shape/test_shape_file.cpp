@@ -131,10 +131,26 @@ TEST(ShapeFile, RejectsSelfIntersectionNamingEdges) {
     }
     // A vertex touching another edge, and a spike folding back on itself.
     expect_error(with_vertices({{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}), "/vertices/2", "not simple");
-    expect_error(with_vertices({{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}), "/vertices/3",
-                 "not simple");
+    expect_error(with_vertices({{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}), "/vertices/4",
+                 "vertex 4 repeats vertex 2");
     expect_error(with_vertices({{0, 0}, {3, 0}, {3, 1}, {4, 1}, {2, 1}, {0, 1}}), "/vertices/3",
                  "not simple");
+}
+
+// An agent's outline gets the checks of an obstacle's (geometry/outline_check.hpp): a keyhole
+// that returns to a corner it already visited is named by the repeated vertex.
+TEST(ShapeFile, RejectsAKeyholeNamingTheRepeatedVertex) {
+    expect_error(with_vertices({{-1, -1},
+                                {1, -1},
+                                {1, 1},
+                                {-1, 1},
+                                {-1, -0.9},
+                                {0.9, -0.9},
+                                {0.9, 0.9},
+                                {-0.9, 0.9},
+                                {-0.9, -0.9},
+                                {-1, -0.9}}),
+                 "/vertices/9", "vertex 9 repeats vertex 4");
 }
 
 TEST(ShapeFile, RejectsAbsurdSize) {

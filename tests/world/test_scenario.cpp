@@ -114,8 +114,9 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                  "/agents/0/goal", "goal inside obstacle 0");
     expect_error(with_agents(R"({"shape": "sedan", "position": [9, 0], "goal": [0, 0]})", wall),
                  "/agents/0/position", "inside obstacle 0");
-    expect_error(with_agents(kAgent0, R"("obstacles": [{"vertices": [[0, 5], [3, 8], [3, 5], [0, 7]]}], )"),
-                 "/obstacles/0/vertices/0", "not simple");
+    expect_error(
+        with_agents(kAgent0, R"("obstacles": [{"vertices": [[0, 5], [3, 8], [3, 5], [0, 7]]}], )"),
+        "/obstacles/0/vertices/2", "not simple");
     expect_error(with_agents(kAgent0, R"("obstacles": [{"vertices": [[0, 5], [2, 5]]}], )"),
                  "/obstacles/0/vertices", "at least 3");
     expect_error(R"({"name": "t", "generators": [{"type": "spiral", "shapes": ["sedan"]}]})",
