@@ -531,6 +531,14 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
     CtmatOptions ctmat;
     ctmat.max_tuples = s.max_tuples;
 
+    // Obstacles first: simple polygons (cheap to check, before any shape is built).
+    std::vector<std::vector<Polygon>> obstacle_pieces;
+    for (std::size_t i = 0; i < out.scenario.obstacles.size(); ++i) {
+        Obstacle& o = out.scenario.obstacles[i];
+        const std::string path = "/obstacles/" + std::to_string(i) + "/vertices";
+        check_outline(o.vertices, f, path);
+        obstacle_pieces.push_back(decompose(o.vertices, f, path));
+    }
     std::vector<std::string> where;  // JSON path of every expanded agent, for messages
     auto need = [&](const std::string& name, const std::string& path) {
         if (!out.shapes.count(name)) out.shapes[name] = find_shape(name, dirs, f, path, ctmat);
@@ -552,14 +560,6 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
             where.push_back(path + " (agent " + std::to_string(k) + ")");
             check_generated(gen[k], f, where.back());
         }
-    }
-    // Obstacles: simple polygons, stored CCW.
-    std::vector<std::vector<Polygon>> obstacle_pieces;
-    for (std::size_t i = 0; i < out.scenario.obstacles.size(); ++i) {
-        Obstacle& o = out.scenario.obstacles[i];
-        const std::string path = "/obstacles/" + std::to_string(i) + "/vertices";
-        check_outline(o.vertices, f, path);
-        obstacle_pieces.push_back(decompose(o.vertices, f, path));
     }
     // Exact outlines at the start: inside an obstacle, or overlapping another agent.
     std::map<std::string, std::vector<Polygon>> local_pieces;

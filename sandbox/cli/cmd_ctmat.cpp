@@ -21,6 +21,7 @@
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
+#include "geometry/polygon.hpp"
 #include "shape/ctmat_measure.hpp"
 #include "shape/shape_file.hpp"
 
@@ -60,17 +61,19 @@ std::vector<fs::path> shape_files(const std::string& arg) {
     return in_dir;
 }
 
-// `--spacing`: 0 (automatic) or at least limits::kMinSampleSpacing, so that the boundary samples
-// of the largest outline stay countable.
-CLI::Validator sample_spacing() {
-    const CLI::Validator range = number_in(limits::kMinSampleSpacing, limits::kMaxShapeDiameter);
-    return CLI::Validator(
-        [range](std::string& text) -> std::string {
-            if (const std::string why = number_in(0.0, 0.0)(text); why.empty()) return {};
-            return range(text);
-        },
-        "0 or a NUMBER in [" + detail::format_number(limits::kMinSampleSpacing) + ", " +
-            detail::format_number(limits::kMaxShapeDiameter) + "]");
+// `--spacing S` asks for perimeter / S boundary samples; past limits::kMaxBoundarySamples the
+// build would take minutes, so the shape is refused (naming the smallest spacing it takes).
+void check_sample_count(const ShapeDef& def, double spacing, const fs::path& file) {
+    if (spacing <= 0.0) return;  // automatic: 2 % of the diameter
+    const double p = perimeter(def.vertices);
+    if (p / spacing <= limits::kMaxBoundarySamples) return;
+    throw InputError(file.string(), "--spacing",
+                     detail::format_number(spacing) + " m gives " +
+                         detail::format_number(std::ceil(p / spacing)) +
+                         " boundary samples on this outline (perimeter " +
+                         detail::format_number(p) + " m); the limit is " +
+                         std::to_string(limits::kMaxBoundarySamples) + ", a spacing of at least " +
+                         detail::format_number(p / limits::kMaxBoundarySamples) + " m");
 }
 
 // Model build time (CTMAT + disc + ellipse). A single run of a millisecond task is noisy, so
@@ -172,7 +175,9 @@ int run_ctmat(const CtmatArgs& args) {
     }
     for (const fs::path& file : files) {
         try {
-            const Result r = build(load_shape_file(file), opt);
+            const ShapeDef def = load_shape_file(file);
+            check_sample_count(def, args.spacing, file);
+            const Result r = build(def, opt);
             if (args.json)
                 doc["shapes"].push_back(to_json(r));
             else
@@ -207,9 +212,9 @@ Register reg([](CLI::App& app) {
         ->check(integer_in(0, limits::kMaxTuples))
         ->capture_default_str();
     sub->add_option("--spacing", args->spacing,
-                    "Boundary sample spacing in metres (0: 2 % of the diameter; else at least "
-                    "1 mm)")
-        ->check(sample_spacing())
+                    "Boundary sample spacing in metres (0: 2 % of the diameter); at most 2000 "
+                    "samples per outline")
+        ->check(number_in(0.0, limits::kMaxShapeDiameter))
         ->capture_default_str();
     sub->add_flag("--json", args->json, "Print one JSON document instead of the table");
     sub->add_option("--svg", args->svg_dir, "Write DIR/<name>.svg per shape (DIR is created)");
