@@ -44,8 +44,10 @@ inline constexpr double kMaxTimeStep = 1.0;        // s
 inline constexpr int kMaxSteps = 10'000'000;       // ticks of one run (max_steps, --steps, or
                                                    // duration / time_step)
 inline constexpr int kMaxAgents = 50'000;          // per scenario or bench run, all generators
-inline constexpr int kMaxObstacles = 256;
-inline constexpr int kMaxObstacleVertices = 1024;    // all obstacles of a scenario together
+inline constexpr int kMaxObstacles = 32;
+// All obstacles of a scenario together: the route planner's visibility graph costs about n^2.6
+// (a 256-gon: 10 s to load, a 1000-gon: 6 minutes; 128 vertices: about 2 s).
+inline constexpr int kMaxObstacleVertices = 128;
 inline constexpr int kMaxNeighbours = 256;           // params.max_neighbours
 inline constexpr double kMaxNeighbourDist = 1000.0;  // m, params.neighbour_dist
 inline constexpr int kMaxHorizonBackoff = 20;        // halvings of the horizon

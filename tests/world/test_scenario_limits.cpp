@@ -124,15 +124,15 @@ TEST(ScenarioLimits, ObstacleCountAndVerticesAreBounded) {
         many += std::string(i ? "," : "") + R"({"vertices": [[)" + x + ",0],[" + x + ".5,0],[" + x +
                 ",1]]}";
     }
-    expect_error(scenario(many + "], "), "/obstacles", "the limit is 256");
-    // One obstacle of 1100 vertices (a fine circle) is past the total of 1024.
+    expect_error(scenario(many + "], "), "/obstacles", "the limit is 32");
+    // One obstacle of 200 vertices (a fine circle) is past the total of 128.
     std::string circle = R"("obstacles": [{"vertices": [)";
-    for (int i = 0; i < 1100; ++i) {
-        const double a = 2 * 3.14159265358979 * i / 1100;
+    for (int i = 0; i < 200; ++i) {
+        const double a = 2 * 3.14159265358979 * i / 200;
         circle += std::string(i ? "," : "") + "[" + std::to_string(100 + 10 * std::cos(a)) + "," +
                   std::to_string(10 * std::sin(a)) + "]";
     }
-    expect_error(scenario(circle + "]}], "), "/obstacles/0/vertices", "1024");
+    expect_error(scenario(circle + "]}], "), "/obstacles/0/vertices", "128");
 }
 
 TEST(ScenarioLimits, GeneratedAgentsStayWithinTheCoordinateLimit) {
