@@ -176,7 +176,9 @@ TEST(ShapeFile, RejectsBadMassAndDensity) {
 
 // Random outlines on a coarse grid (many self-intersect, repeat points or are collinear): the
 // parser either accepts a simple counter-clockwise polygon with the same vertex set or throws
-// InputError, never anything else; and it accepts exactly the simple ones.
+// InputError, never anything else; and it accepts exactly the simple ones. The grid step is a
+// power of two so that collinear points are exactly collinear: a fold that rounding bends by
+// 1e-17 rad is a spike, refused on purpose (geometry/outline_check.hpp), not a simple polygon.
 TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
     std::mt19937 rng(17);
     std::uniform_int_distribution<int> g(0, 5), nv(3, 8);
@@ -186,7 +188,7 @@ TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
         Polygon p;
         const int n = nv(rng);
         for (int i = 0; i < n; ++i) {
-            p.emplace_back(0.1 * g(rng), 0.1 * g(rng));
+            p.emplace_back(0.125 * g(rng), 0.125 * g(rng));
             vs.push_back({p.back().x(), p.back().y()});
         }
         bool ok = false;

@@ -32,7 +32,7 @@ void expect_decomposes(const Polygon& p) {
     for (const Polygon& piece : pieces) {
         ASSERT_TRUE(is_convex_piece(piece));
         ASSERT_LE(piece.size(), static_cast<std::size_t>(kMaxPieceVertices));
-        sum += piece_signed_area(piece);
+        sum += area(piece);  // relative to its first vertex: exact enough far from the origin
     }
     EXPECT_NEAR(sum, area(p), 1e-9 * area(p));
 }
