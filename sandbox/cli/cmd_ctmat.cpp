@@ -15,10 +15,13 @@
 #include <system_error>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "cli/svg_shape.hpp"
 #include "cli/svg_writer.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/limits.hpp"
+#include "geometry/polygon.hpp"
 #include "shape/ctmat_measure.hpp"
 #include "shape/shape_file.hpp"
 
@@ -43,22 +46,34 @@ struct Result {
     double build_ms = 0.0;
 };
 
-// Directories given on the command line stand for their *.json files, in name order.
-std::vector<fs::path> expand_inputs(const std::vector<std::string>& args) {
-    std::vector<fs::path> out;
-    for (const std::string& a : args) {
-        std::error_code ec;
-        if (fs::is_directory(a, ec)) {
-            std::vector<fs::path> in_dir;
-            for (const auto& e : fs::directory_iterator(a, ec))
-                if (e.path().extension() == ".json") in_dir.push_back(e.path());
-            std::sort(in_dir.begin(), in_dir.end());
-            out.insert(out.end(), in_dir.begin(), in_dir.end());
-        } else {
-            out.emplace_back(a);
-        }
-    }
-    return out;
+// A directory given on the command line stands for its *.json files, in name order; one without
+// any is an error (InputError naming it), not an empty table. Anything else is a shape file,
+// checked when it is read (a FIFO, a device: "not a regular file").
+std::vector<fs::path> shape_files(const std::string& arg) {
+    std::error_code ec;
+    if (!fs::is_directory(arg, ec)) return {fs::path(arg)};
+    std::vector<fs::path> in_dir;
+    for (const auto& e : fs::directory_iterator(arg, ec))
+        if (e.path().extension() == ".json") in_dir.push_back(e.path());
+    if (ec) throw InputError(arg, "", "cannot list the directory: " + ec.message());
+    if (in_dir.empty()) throw InputError(arg, "", "a directory without shape files (*.json)");
+    std::sort(in_dir.begin(), in_dir.end());
+    return in_dir;
+}
+
+// `--spacing S` asks for perimeter / S boundary samples; past limits::kMaxBoundarySamples the
+// build would take minutes, so the shape is refused (naming the smallest spacing it takes).
+void check_sample_count(const ShapeDef& def, double spacing, const fs::path& file) {
+    if (spacing <= 0.0) return;  // automatic: 2 % of the diameter
+    const double p = perimeter(def.vertices);
+    if (p / spacing <= limits::kMaxBoundarySamples) return;
+    throw InputError(file.string(), "--spacing",
+                     detail::format_number(spacing) + " m gives " +
+                         detail::format_number(std::ceil(p / spacing)) +
+                         " boundary samples on this outline (perimeter " +
+                         detail::format_number(p) + " m); the limit is " +
+                         std::to_string(limits::kMaxBoundarySamples) + ", a spacing of at least " +
+                         detail::format_number(p / limits::kMaxBoundarySamples) + " m");
 }
 
 // Model build time (CTMAT + disc + ellipse). A single run of a millisecond task is noisy, so
@@ -148,9 +163,21 @@ int run_ctmat(const CtmatArgs& args) {
     ordered_json doc = {{"shapes", ordered_json::array()}};
     std::set<std::string> used_svg;
     if (!args.json) print_header();
-    for (const fs::path& file : expand_inputs(args.files)) {
+    std::vector<fs::path> files;
+    for (const std::string& arg : args.files) {
         try {
-            const Result r = build(load_shape_file(file), opt);
+            const std::vector<fs::path> more = shape_files(arg);
+            files.insert(files.end(), more.begin(), more.end());
+        } catch (const InputError& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            rc = 2;
+        }
+    }
+    for (const fs::path& file : files) {
+        try {
+            const ShapeDef def = load_shape_file(file);
+            check_sample_count(def, args.spacing, file);
+            const Result r = build(def, opt);
             if (args.json)
                 doc["shapes"].push_back(to_json(r));
             else
@@ -171,20 +198,6 @@ int run_ctmat(const CtmatArgs& args) {
     return rc;
 }
 
-// CLI11's number validators let "nan" and "inf" through; these options need finite values.
-std::string finite_non_negative(const std::string& text) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        return "not a number: " + text;
-    }
-    if (used != text.size() || !std::isfinite(v)) return "not a finite number: " + text;
-    if (v < 0.0) return "must not be negative: " + text;
-    return {};
-}
-
 Register reg([](CLI::App& app) {
     auto args = std::make_shared<CtmatArgs>();
     auto* sub = app.add_subcommand(
@@ -192,15 +205,16 @@ Register reg([](CLI::App& app) {
     sub->add_option("shapes", args->files, "Shape files (JSON outlines) or directories of them")
         ->required();
     sub->add_option("--phi", args->phi, "Gamma filter threshold (paper Eq. 1)")
-        ->check(finite_non_negative)
-        ->check(CLI::PositiveNumber)
+        ->check(number_in(0.0, 1e300, /*lo_open=*/true))
         ->capture_default_str();
-    sub->add_option("--max-tuples", args->max_tuples, "Merge tuples until at most K remain (0: no cap)")
-        ->check(CLI::NonNegativeNumber)
+    sub->add_option("--max-tuples", args->max_tuples,
+                    "Merge tuples until at most K remain (0: no cap)")
+        ->check(integer_in(0, limits::kMaxTuples))
         ->capture_default_str();
     sub->add_option("--spacing", args->spacing,
-                    "Boundary sample spacing in metres (0: 2 % of the diameter)")
-        ->check(finite_non_negative)
+                    "Boundary sample spacing in metres (0: 2 % of the diameter); at most 2000 "
+                    "samples per outline")
+        ->check(number_in(0.0, limits::kMaxShapeDiameter))
         ->capture_default_str();
     sub->add_flag("--json", args->json, "Print one JSON document instead of the table");
     sub->add_option("--svg", args->svg_dir, "Write DIR/<name>.svg per shape (DIR is created)");

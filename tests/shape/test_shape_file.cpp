@@ -131,10 +131,26 @@ TEST(ShapeFile, RejectsSelfIntersectionNamingEdges) {
     }
     // A vertex touching another edge, and a spike folding back on itself.
     expect_error(with_vertices({{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}), "/vertices/2", "not simple");
-    expect_error(with_vertices({{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}), "/vertices/3",
-                 "not simple");
+    expect_error(with_vertices({{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}), "/vertices/4",
+                 "vertex 4 repeats vertex 2");
     expect_error(with_vertices({{0, 0}, {3, 0}, {3, 1}, {4, 1}, {2, 1}, {0, 1}}), "/vertices/3",
                  "not simple");
+}
+
+// An agent's outline gets the checks of an obstacle's (geometry/outline_check.hpp): a keyhole
+// that returns to a corner it already visited is named by the repeated vertex.
+TEST(ShapeFile, RejectsAKeyholeNamingTheRepeatedVertex) {
+    expect_error(with_vertices({{-1, -1},
+                                {1, -1},
+                                {1, 1},
+                                {-1, 1},
+                                {-1, -0.9},
+                                {0.9, -0.9},
+                                {0.9, 0.9},
+                                {-0.9, 0.9},
+                                {-0.9, -0.9},
+                                {-1, -0.9}}),
+                 "/vertices/9", "vertex 9 repeats vertex 4");
 }
 
 TEST(ShapeFile, RejectsAbsurdSize) {
@@ -160,7 +176,9 @@ TEST(ShapeFile, RejectsBadMassAndDensity) {
 
 // Random outlines on a coarse grid (many self-intersect, repeat points or are collinear): the
 // parser either accepts a simple counter-clockwise polygon with the same vertex set or throws
-// InputError, never anything else; and it accepts exactly the simple ones.
+// InputError, never anything else; and it accepts exactly the simple ones. The grid step is a
+// power of two so that collinear points are exactly collinear: a fold that rounding bends by
+// 1e-17 rad is a spike, refused on purpose (geometry/outline_check.hpp), not a simple polygon.
 TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
     std::mt19937 rng(17);
     std::uniform_int_distribution<int> g(0, 5), nv(3, 8);
@@ -170,7 +188,7 @@ TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
         Polygon p;
         const int n = nv(rng);
         for (int i = 0; i < n; ++i) {
-            p.emplace_back(0.1 * g(rng), 0.1 * g(rng));
+            p.emplace_back(0.125 * g(rng), 0.125 * g(rng));
             vs.push_back({p.back().x(), p.back().y()});
         }
         bool ok = false;
