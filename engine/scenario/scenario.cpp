@@ -523,7 +523,7 @@ LoadedScenario load_scenario(const std::filesystem::path& file,
 }
 
 void save_scenario(const Scenario& s, const std::filesystem::path& file) {
-    write_file_atomically(file, scenario_to_json(s), ".tmp-save");
+    write_file_atomically(file, scenario_to_json(s));
 }
 
 }  // namespace matrvo

@@ -132,8 +132,8 @@ LoadedScenario load_scenario(const std::filesystem::path& file,
 LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& file,
                                 const std::filesystem::path& fallback_shapes_dir = {});
 
-// Writes `s` to `file` through a temporary file in the same directory and a rename, so that a
-// failed save never destroys an existing file. Throws InputError if the directory is not writable.
+// Writes `s` to `file` with write_file_atomically (geometry/atomic_file.hpp), so that a failed
+// save never destroys an existing file. Throws InputError naming the file and the reason.
 void save_scenario(const Scenario& s, const std::filesystem::path& file);
 
 std::string_view heading_policy_name(HeadingPolicy p);

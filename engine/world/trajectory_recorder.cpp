@@ -1,9 +1,6 @@
 #include "world/trajectory_recorder.hpp"
 
 #include <charconv>
-#include <system_error>
-
-#include "geometry/input_error.hpp"
 
 namespace matrvo {
 namespace {
@@ -14,33 +11,18 @@ void append(std::string& s, double v) {
     s.append(buf, r.ptr);
 }
 
-bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code ec;
-    if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
-        return std::filesystem::equivalent(a, b, ec);
-    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+const std::filesystem::path& checked(const std::filesystem::path& file,
+                                     const std::filesystem::path& protect) {
+    refuse_overwriting(file, protect, "--record");
+    return file;
 }
 
 }  // namespace
 
 TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file,
                                        const std::filesystem::path& protect)
-    : file_(file) {
-    if (!protect.empty() && same_file(file, protect))
-        throw InputError(file.string(), "--record", "refusing to overwrite the scenario file");
-    tmp_ = file;
-    tmp_ += ".tmp-record";
-    out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw InputError(file.string(), "--record", "cannot write (directory not writable?)");
-    out_ << "tick,time,agent,shape,x,y,heading,vx,vy\n";
-}
-
-TrajectoryRecorder::~TrajectoryRecorder() {
-    if (!finished_) {
-        out_.close();
-        std::error_code ec;
-        std::filesystem::remove(tmp_, ec);
-    }
+    : out_(checked(file, protect), "--record") {
+    out_.write("tick,time,agent,shape,x,y,heading,vx,vy\n");
 }
 
 void TrajectoryRecorder::record(const World& world) {
@@ -60,17 +42,10 @@ void TrajectoryRecorder::record(const World& world) {
             append(line_, x);
         }
         line_ += '\n';
-        out_ << line_;
+        out_.write(line_);
     }
 }
 
-void TrajectoryRecorder::finish() {
-    out_.close();
-    if (!out_) throw InputError(file_.string(), "--record", "write failed");
-    std::error_code ec;
-    std::filesystem::rename(tmp_, file_, ec);
-    if (ec) throw InputError(file_.string(), "--record", "cannot rename: " + ec.message());
-    finished_ = true;
-}
+void TrajectoryRecorder::finish() { out_.commit(); }
 
 }  // namespace matrvo

@@ -18,6 +18,7 @@
 #include "cli/svg_shape.hpp"
 #include "cli/svg_writer.hpp"
 #include "command.hpp"
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "shape/ctmat_measure.hpp"
 #include "shape/shape_file.hpp"
@@ -155,9 +156,11 @@ int run_ctmat(const CtmatArgs& args) {
                 doc["shapes"].push_back(to_json(r));
             else
                 print_row(r);
-            if (!svg_dir.empty())
-                write_file_atomic(svg_path(svg_dir, r.model.name, used_svg),
-                                  shape_svg(r.model, r.ratios));
+            if (!svg_dir.empty()) {
+                const fs::path svg = svg_path(svg_dir, r.model.name, used_svg);
+                refuse_overwriting(svg, file, "--svg");
+                write_file_atomically(svg, shape_svg(r.model, r.ratios), "--svg");
+            }
         } catch (const InputError& e) {
             std::cerr << "error: " << e.what() << "\n";
             rc = std::max(rc, 2);

@@ -38,6 +38,7 @@ matrvo::LoadedScenario load(const RunArgs& a) {
 
 // --frames DIR [--every K] [--size WxH]: PNG frames (front end; defined at the end of this file).
 void frames_step(const matrvo::World& world, int tick);
+void frames_protect(const std::string& input);  // no frame may replace the scenario
 
 int run(const RunArgs& a) {
     const matrvo::LoadedScenario sc = load(a);
@@ -53,6 +54,7 @@ int run(const RunArgs& a) {
     const int steps = a.steps > 0 ? a.steps : sc.scenario.steps();
     std::optional<matrvo::TrajectoryRecorder> rec;
     if (!a.record.empty()) rec.emplace(a.record, a.scenario);
+    frames_protect(a.scenario);
 
     matrvo::World world(sc, matrvo::WorldOptions{method, a.threads});
     if (rec) rec->record(world);
@@ -146,7 +148,7 @@ matrvo::cli::Register reg([](CLI::App& app) {
 namespace {
 
 struct FrameArgs {
-    std::string dir;
+    std::string dir, protect;
     int every = 1;
     std::string size = "1280x720";
 #ifdef GL_GLEXT_PROTOTYPES
@@ -160,13 +162,15 @@ FrameArgs& frame_args() {
     return f;
 }
 
+void frames_protect(const std::string& input) { frame_args().protect = input; }
+
 void frames_step(const matrvo::World& world, int tick) {
     FrameArgs& f = frame_args();
     if (f.dir.empty()) return;
 #ifdef GL_GLEXT_PROTOTYPES
     if (!f.writer) {
         const auto [w, h] = matrvo::ui::parse_frame_size(f.size);
-        f.writer = std::make_unique<matrvo::render::FrameWriter>(f.dir, f.every, w, h);
+        f.writer = std::make_unique<matrvo::render::FrameWriter>(f.dir, f.every, w, h, f.protect);
     }
     if (!f.writer->due(tick)) return;
     auto& v = f.view;

@@ -4,11 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
-#include <stdexcept>
-#include <system_error>
-#include <unistd.h>
 
 #include "geometry/tuple.hpp"
 
@@ -144,31 +140,6 @@ std::string safe_file_stem(const std::string& name) {
         s += (std::isalnum(c) || c == '.' || c == '_' || c == '-') ? static_cast<char>(c) : '_';
     if (s.empty() || s.find_first_not_of('.') == std::string::npos) s.insert(0, 1, '_');
     return s;
-}
-
-void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
-    // Built by appending: g++ 12 warns falsely (-Wrestrict) on "." + std::string.
-    std::string tmp_name(1, '.');
-    tmp_name.append(file.filename().string()).append(".tmp").append(std::to_string(::getpid()));
-    const std::filesystem::path tmp = file.parent_path() / tmp_name;
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error(file.string() + ": cannot create " + tmp.string());
-        out << content;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error(file.string() + ": write failed");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        const std::string why = ec.message();
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(file.string() + ": cannot replace: " + why);
-    }
 }
 
 }  // namespace matrvo::cli

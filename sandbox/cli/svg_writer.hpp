@@ -1,8 +1,7 @@
 #pragma once
 // A minimal SVG canvas in world coordinates (metres, y up): it maps a world box onto a pixel
 // viewport (y down), so callers draw polygons, discs, ellipses, tuple hulls and text in the
-// agent's local frame. Plus an atomic file write (temporary file + rename), so that an
-// interrupted run never leaves a half-written picture behind.
+// agent's local frame. Files are written with write_file_atomically (geometry/atomic_file.hpp).
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -60,9 +59,5 @@ std::string xml_escape(const std::string& s);
 
 // A file name made of [A-Za-z0-9._-] only (others become '_'), never empty or "."/"..".
 std::string safe_file_stem(const std::string& name);
-
-// Writes `content` to `file` through a temporary file in the same directory and a rename.
-// Throws std::runtime_error naming the file when it cannot.
-void write_file_atomic(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace matrvo::cli

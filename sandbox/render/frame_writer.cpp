@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_writer.hpp"
@@ -11,8 +12,9 @@
 
 namespace matrvo::render {
 
-FrameWriter::FrameWriter(const std::filesystem::path& dir, int every, int width, int height)
-    : dir_(dir), every_(every) {
+FrameWriter::FrameWriter(const std::filesystem::path& dir, int every, int width, int height,
+                         std::filesystem::path protect)
+    : dir_(dir), protect_(std::move(protect)), every_(every) {
     if (every < 1) throw InputError("", "--every", "must be >= 1");
     if (width < 16 || height < 16 || width > 8192 || height > 8192)
         throw InputError("", "--size", "width and height must be within 16..8192");
@@ -41,7 +43,8 @@ std::filesystem::path FrameWriter::write(int step, const SceneView& view) {
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%06d.png", step);
     const std::filesystem::path file = dir_ / name;
-    write_png(file, gl_->read_rgba(), camera_.width, camera_.height);
+    refuse_overwriting(file, protect_, "--frames");
+    write_png(file, gl_->read_rgba(), camera_.width, camera_.height, "--frames");
     ++written_;
     return file;
 }

@@ -5,7 +5,8 @@
 //         ... advance the world ...
 //         if (frames.due(step)) { render::view_from_simulation(sim, view); frames.write(step, view); }
 //     }
-// Files are DIR/frame_000000.png, ... . The camera frames the first picture's agents, goals and
+// Files are DIR/frame_000000.png, ... , each written with write_png (an existing frame is replaced
+// whole, never truncated). The camera frames the first picture's agents, goals and
 // obstacles and then stays fixed, so that the frames make a steady animation.
 #include <filesystem>
 #include <memory>
@@ -25,8 +26,10 @@ class SceneRenderer;
 class FrameWriter {
 public:
     // Creates `dir` if needed. Throws InputError (field --frames/--every/--size) on bad values or
-    // an unwritable directory, ShaderError/runtime_error when no context can be made.
-    FrameWriter(const std::filesystem::path& dir, int every, int width, int height);
+    // an unwritable directory, ShaderError/runtime_error when no context can be made. A frame that
+    // would replace `protect` (the scenario being run) is refused.
+    FrameWriter(const std::filesystem::path& dir, int every, int width, int height,
+                std::filesystem::path protect = {});
     ~FrameWriter();
 
     bool due(int step) const { return every_ > 0 && step % every_ == 0; }
@@ -35,7 +38,7 @@ public:
     const Camera& camera() const { return camera_; }
 
 private:
-    std::filesystem::path dir_;
+    std::filesystem::path dir_, protect_;
     int every_;
     std::unique_ptr<GlContext> gl_;
     std::unique_ptr<SceneRenderer> renderer_;

@@ -3,30 +3,32 @@
 #include <stb_image_write.h>
 
 #include <stdexcept>
-#include <system_error>
+#include <string>
+
+#include "geometry/atomic_file.hpp"
 
 namespace matrvo::render {
+namespace {
+
+extern "C" void append_bytes(void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+}
+
+}  // namespace
 
 void write_png(const std::filesystem::path& file, const std::vector<std::uint8_t>& rgba, int width,
-               int height) {
+               int height, std::string_view field) {
     if (rgba.size() < static_cast<std::size_t>(width) * height * 4)
         throw std::runtime_error(file.string() + ": frame buffer smaller than " +
                                  std::to_string(width) + "x" + std::to_string(height));
-    std::filesystem::path tmp = file;
-    tmp += ".tmp";
+    // Encoded in memory first, so that the file is written (and can fail) in one place.
     // The pixels are already top-down (GlContext::read_rgba flips OSMesa's bottom-up rows).
     stbi_flip_vertically_on_write(0);
-    if (!stbi_write_png(tmp.string().c_str(), width, height, 4, rgba.data(), width * 4)) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(file.string() + ": cannot write PNG (directory missing or not writable?)");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(file.string() + ": cannot rename temporary PNG: " + ec.message());
-    }
+    std::string png;
+    if (!stbi_write_png_to_func(append_bytes, &png, width, height, 4, rgba.data(), width * 4))
+        throw std::runtime_error(file.string() + ": cannot encode the PNG");
+    write_file_atomically(file, png, field);
 }
 
 }  // namespace matrvo::render

@@ -4,10 +4,12 @@
 #include <SDL.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
 
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "render/gl_context.hpp"
 #include "render/imgui_renderer.hpp"
@@ -193,8 +195,26 @@ FrameTiming App::frame(const std::vector<InputEvent>& events) {
 
 const std::vector<std::uint8_t>& App::pixels() { return gl_->read_rgba(); }
 
-void App::screenshot(const std::filesystem::path& file) {
-    render::write_png(file, pixels(), options_.width, options_.height);
+void App::screenshot(const std::filesystem::path& file, std::string_view field) {
+    render::write_png(file, pixels(), options_.width, options_.height, field);
+}
+
+std::filesystem::path App::session_output(const Session& session, const std::string& name,
+                                          const std::string& where) const {
+    namespace fs = std::filesystem;
+    // The script's paths are relative without ".." (parse_session); what remains is a symbolic
+    // link inside out_dir that points elsewhere.
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(fs::absolute(options_.out_dir), ec);
+    const fs::path file = fs::weakly_canonical(fs::absolute(options_.out_dir / name), ec);
+    if (ec) throw InputError(session.file, where, name + ": " + ec.message());
+    const auto [b, f] = std::mismatch(base.begin(), base.end(), file.begin(), file.end());
+    if (b != base.end() || f == file.end())
+        throw InputError(session.file, where,
+                         name + " resolves to " + file.string() + ", outside --out " +
+                             options_.out_dir.string() + "; refusing to write there");
+    refuse_overwriting(file, session.file, where);
+    return file;
 }
 
 void App::present() {
@@ -219,7 +239,7 @@ Vec2 App::resolve(const Target& t) const {
     return mouse_;
 }
 
-int App::play(const Session& session, std::ostream& log) {
+int App::play(const Session& session, std::ostream& log, std::ostream& errors) {
     int failures = 0;
     if (frames_ == 0) frame();  // a first frame so that widgets have positions
     auto ev = [](InputKind k, const Vec2& p, int button = 0) {
@@ -231,6 +251,8 @@ int App::play(const Session& session, std::ostream& log) {
     };
     for (std::size_t i = 0; i < session.steps.size(); ++i) {
         const SessionStep& s = session.steps[i];
+        const std::string where = "/events/" + std::to_string(i);
+        const int failed_before = editor_->save_failures();
         try {
             if (s.at)
                 while (time() < *s.at) frame();
@@ -301,27 +323,39 @@ int App::play(const Session& session, std::ostream& log) {
                 }
                 case K::screenshot: {
                     frame();  // panels show the state after the last action
-                    const auto file = options_.out_dir / (s.text + ".png");
-                    screenshot(file);
-                    log << "screenshot " << file.string() << "\n";
+                    const auto file = session_output(session, s.text + ".png", where + "/name");
+                    refuse_overwriting(file, options_.scenario, where + "/name");
+                    screenshot(file, where + "/name");
+                    log << "screenshot " << (options_.out_dir / (s.text + ".png")).string() << "\n";
                     break;
                 }
                 case K::save: {
-                    std::filesystem::path target = s.text;
-                    if (!target.empty() && target.is_relative()) target = options_.out_dir / target;
-                    if (editor_->save(target.string())) {
-                        log << editor_->status() << "\n";
-                    } else {
-                        log << "error: " << editor_->status() << "\n";
-                        ++failures;
+                    std::string target;  // empty: the scenario's own file
+                    bool refused = false;
+                    if (!s.text.empty()) {
+                        try {
+                            session_output(session, s.text, where + "/path");
+                            target = (options_.out_dir / s.text).string();
+                        } catch (const InputError& e) {
+                            errors << "error: save refused: " << e.what() << "\n";
+                            ++failures;
+                            refused = true;
+                        }
                     }
+                    if (!refused && editor_->save(target)) log << editor_->status() << "\n";
                     frame();
                     break;
                 }
             }
         } catch (const std::runtime_error& e) {
             if (dynamic_cast<const InputError*>(&e)) throw;
-            throw InputError(session.file, "/events/" + std::to_string(i), e.what());
+            throw InputError(session.file, where, e.what());
+        }
+        // A failed save, whether a save step, the Save button or Ctrl+S asked for it.
+        if (const int n = editor_->save_failures() - failed_before; n > 0) {
+            errors << "error: " << session.file << ": " << where << ": " << editor_->status()
+                   << "\n";
+            failures += n;
         }
     }
     return failures;
@@ -400,7 +434,10 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
         queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(used));
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
         for (const InputEvent& e : now) rec.add(e, t);
+        const int failed_before = editor_->save_failures();
         frame(now);
+        if (editor_->save_failures() > failed_before)
+            std::cerr << "error: " << editor_->status() << "\n";
         SDL_Delay(5);
     }
     if (record) rec.save(*record);

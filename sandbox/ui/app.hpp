@@ -4,9 +4,11 @@
 // stay off-screen (SDL's dummy driver) and input comes from a session script.
 #include <cstdint>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ui/editor.hpp"
@@ -47,9 +49,12 @@ public:
 
     // Renders one frame after applying `events` (in order). Returns its timing.
     FrameTiming frame(const std::vector<InputEvent>& events = {});
-    // Plays a session script through the UI. Returns the number of failed steps (saves that
-    // failed); messages go to `log`.
-    int play(const Session& session, std::ostream& log);
+    // Plays a session script through the UI. Returns the number of failed saves (a save step,
+    // the Save button or Ctrl+S); progress goes to `log`, each failure and its reason to
+    // `errors`. Save paths and screenshots stay inside options.out_dir: a path that resolves
+    // outside it (through a symbolic link) is a failed save, a screenshot an InputError; neither
+    // may replace the session script (nor a screenshot the scenario).
+    int play(const Session& session, std::ostream& log, std::ostream& errors = std::cerr);
     // Live loop in the SDL window until it is closed, or after `max_frames` frames if >= 0 (for
     // demos and the window test); records input if `record` is set.
     void run_window(const std::optional<std::filesystem::path>& record, long max_frames = -1);
@@ -57,7 +62,8 @@ public:
 
     // Pixels of the last frame, top row first, RGBA.
     const std::vector<std::uint8_t>& pixels();
-    void screenshot(const std::filesystem::path& file);
+    // Throws InputError naming the file and `field` when it cannot be written.
+    void screenshot(const std::filesystem::path& file, std::string_view field = {});
     Editor& editor() { return *editor_; }
     int width() const { return options_.width; }
     int height() const { return options_.height; }
@@ -66,6 +72,10 @@ public:
 private:
     void apply(const InputEvent& e);
     Vec2 resolve(const Target& t) const;
+    // out_dir / `name` with symbolic links resolved; throws InputError (field `where`) when that
+    // is outside out_dir or is the session script itself.
+    std::filesystem::path session_output(const Session& session, const std::string& name,
+                                         const std::string& where) const;
     void present();
 
     AppOptions options_;

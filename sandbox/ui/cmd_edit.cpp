@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "ui/app.hpp"
 #include "ui/frame_size.hpp"
@@ -26,6 +27,11 @@ int run_edit(const EditArgs& a) {
     const auto [w, h] = ui::parse_frame_size(a.size);
     std::optional<ui::Session> session;
     if (!a.script.empty()) session = ui::load_session(a.script);  // bad script: exit 2 early
+    if (!a.record.empty()) {  // refused now rather than after the whole session
+        check_output_path(a.record, "--record-session");
+        refuse_overwriting(a.record, a.scenario, "--record-session");
+        refuse_overwriting(a.record, a.script, "--record-session");
+    }
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     if (!std::filesystem::is_directory(a.out))
@@ -51,8 +57,9 @@ int run_edit(const EditArgs& a) {
             std::cerr << "note: no display, nothing to record (--record-session ignored)\n";
         if (!session) {
             const auto file = std::filesystem::path(a.out) / "edit.png";
+            refuse_overwriting(file, a.scenario, "--out");
             app.frame();
-            app.screenshot(file);
+            app.screenshot(file, "--out");
             std::cout << "no display: wrote " << file.string()
                       << " (pass --script SESSION.json to drive the editor off-screen)\n";
         }

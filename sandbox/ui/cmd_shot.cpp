@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "ui/app.hpp"
 #include "ui/frame_size.hpp"
@@ -59,6 +60,9 @@ int run_shot(const ShotArgs& a) {
     const std::filesystem::path out = a.out;
     if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
         throw InputError(out.string(), "--out", "directory does not exist");
+    // Refused before anything is rendered (write_png checks the target again when it writes).
+    check_output_path(out, "--out");
+    refuse_overwriting(out, a.scenario, "--out");
     ui::AppOptions o;
     o.scenario = a.scenario;
     o.width = w;
@@ -86,11 +90,7 @@ int run_shot(const ShotArgs& a) {
         ui += t.ui_ms;
     }
     const double cpu = (cpu_ms() - cpu0) / std::max(1, a.repeat);
-    try {
-        app.screenshot(out);
-    } catch (const std::runtime_error& e) {
-        throw InputError(out.string(), "--out", e.what());
-    }
+    app.screenshot(out, "--out");
     const auto& st = app.editor().runner().stats();
     std::cout << "wrote " << out.string() << " (" << w << "x" << h << ", " << st.agents
               << " agents, t = " << st.time << " s)\n"

@@ -99,6 +99,7 @@ bool Editor::save(const std::string& path) {
         return true;
     } catch (const InputError& e) {
         status_ = std::string("save failed: ") + e.what();
+        ++save_failures_;
         return false;
     }
 }

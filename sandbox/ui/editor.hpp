@@ -47,8 +47,11 @@ public:
 
     Document& document() { return *doc_; }
     SceneRunner& runner() { return runner_; }
-    // Saves (empty path: the scenario's own file). Returns false and sets status() on failure.
+    // Saves (empty path: the scenario's own file). Returns false, sets status() to the reason
+    // and counts the failure (save_failures()) when it fails.
     bool save(const std::string& path = {});
+    // Failed saves so far, whatever asked for them (the Save button, Ctrl+S, a session step).
+    int save_failures() const { return save_failures_; }
     void step_once();
     void set_playing(bool p) { playing_ = p; }
     bool playing() const { return playing_; }
@@ -94,6 +97,7 @@ private:
     int speed_ = 1;  // simulation steps per frame
     bool show_panels_ = true;
     std::string status_;
+    int save_failures_ = 0;
     char save_as_[512] = {};
 
     // Shape view.

@@ -127,9 +127,18 @@ SessionStep parse_step(const json& j, const std::string& file, const std::string
                 s.text.find("..") != std::string::npos)
                 throw InputError(file, where + "/name", "needs a plain file name");
             break;
-        case K::save:
+        case K::save: {
             s.text = get_or<std::string>(j, "path", "", file, where);
+            const std::filesystem::path p = s.text;
+            bool up = false;
+            for (const auto& part : p) up = up || part == "..";
+            if (p.is_absolute() || up)
+                throw InputError(file, where + "/path",
+                                 "'" + s.text +
+                                     "' leaves the --out directory (give a path relative to it, "
+                                     "without '..')");
             break;
+        }
     }
     return s;
 }
@@ -204,7 +213,7 @@ void SessionRecorder::save(const std::filesystem::path& file) const {
     for (std::size_t i = 0; i < events_.size(); ++i)
         text += "  " + events_[i] + (i + 1 < events_.size() ? ",\n" : "\n");
     text += "]}\n";
-    write_file_atomically(file, text, ".tmp-record");
+    write_file_atomically(file, text, "--record-session");
 }
 
 }  // namespace matrvo::ui

@@ -30,7 +30,8 @@ struct SessionStep {
     int frames = 0;            // wait frames
     int key = 0;               // SDL scancode
     bool ctrl = false, shift = false, alt = false;
-    std::string text;          // text to type; screenshot name; save path ("" = the scenario)
+    std::string text;          // text to type; screenshot name; save path (relative to
+                               // --out, no ".."; "" = the scenario)
 };
 
 struct Session {

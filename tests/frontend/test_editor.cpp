@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -123,12 +124,49 @@ TEST(EditorSave, UnwritablePathFailsCleanlyAndKeepsTheDocument) {
     EXPECT_FALSE(app.editor().save(bad.string()));
     EXPECT_NE(app.editor().status().find(bad.string()), std::string::npos) << app.editor().status();
     EXPECT_EQ(slurp(scn), before);
-    // The session reports the failed save and counts it.
-    std::ostringstream log;
-    const Session s = parse_session(R"({"events": [{"type": "save", "path": ")" + bad.string() +
-                                        R"("}]})", "inline");
-    EXPECT_EQ(app.play(s, log), 1);
-    EXPECT_NE(log.str().find("error"), std::string::npos);
+    // The session reports the failed save on the error stream, with the reason, and counts it.
+    std::ostringstream log, errors;
+    const Session s = parse_session(
+        R"({"events": [{"type": "save", "path": "scene.json/sub/x.json"}]})", "inline");
+    EXPECT_EQ(app.play(s, log, errors), 1);
+    EXPECT_NE(errors.str().find("inline: /events/0: save failed: "), std::string::npos)
+        << errors.str();
+    EXPECT_NE(errors.str().find(std::strerror(ENOTDIR)), std::string::npos) << errors.str();
+    EXPECT_EQ(log.str().find("save failed"), std::string::npos) << log.str();
+    EXPECT_EQ(slurp(scn), before);
+}
+
+// Ctrl+S in a script is a save like the save step: its failure is counted and reported.
+TEST(EditorSave, AFailedCtrlSIsCountedInASession) {
+    const fs::path dir = scratch("ctrl_s");
+    const fs::path scn = write_scenario(dir);
+    App app(options(scn, dir));
+    const Session add = parse_session(R"({"events": [
+        {"type": "click", "widget": "Add agent"}, {"type": "click", "scene": [0, 5]}]})", "inline");
+    std::ostringstream log, errors;
+    ASSERT_EQ(app.play(add, log, errors), 0) << errors.str();
+    // The scenario's own file replaced by a directory: the save must fail, not replace it.
+    fs::remove(scn);
+    fs::create_directories(scn / "inner");
+    const Session save = parse_session(
+        R"({"events": [{"type": "key", "key": "S", "ctrl": true}]})", "inline");
+    EXPECT_EQ(app.play(save, log, errors), 1);
+    EXPECT_NE(errors.str().find("is a directory, not a regular file"), std::string::npos)
+        << errors.str();
+    EXPECT_TRUE(fs::is_directory(scn / "inner"));
+}
+
+TEST(EditorSession, SavePathsOutsideOutAreRefusedWhenTheScriptIsRead) {
+    for (const char* p : {"../x.json", "a/../../x.json", "/tmp/x.json"}) {
+        try {
+            parse_session(std::string(R"({"events": [{"type": "save", "path": ")") + p + "\"}]}",
+                          "s.json");
+            ADD_FAILURE() << p << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), "/events/0/path") << p;
+        }
+    }
+    EXPECT_NO_THROW(parse_session(R"({"events": [{"type": "save", "path": "a/b..c.json"}]})", "s"));
 }
 
 TEST(EditorSave, FailedWriteLeavesTheOldFileIntact) {
