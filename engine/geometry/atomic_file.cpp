@@ -116,7 +116,7 @@ bool g_installed[std::size(kSignals)] = {};
 extern "C" void remove_temporaries_and_reraise(int sig) {
     for (Slot& s : g_slots)
         if (s.used.load(std::memory_order_acquire)) ::unlink(s.path);
-    struct sigaction dfl{};
+    struct sigaction dfl = {};
     dfl.sa_handler = SIG_DFL;
     sigemptyset(&dfl.sa_mask);
     ::sigaction(sig, &dfl, nullptr);
@@ -125,11 +125,11 @@ extern "C" void remove_temporaries_and_reraise(int sig) {
 
 void install_handlers() {
     for (std::size_t k = 0; k < std::size(kSignals); ++k) {
-        struct sigaction now{};
+        struct sigaction now = {};
         ::sigaction(kSignals[k], nullptr, &now);
         g_installed[k] = !(now.sa_flags & SA_SIGINFO) && now.sa_handler == SIG_DFL;
         if (!g_installed[k]) continue;
-        struct sigaction act{};
+        struct sigaction act = {};
         act.sa_handler = remove_temporaries_and_reraise;
         sigemptyset(&act.sa_mask);
         for (const int s : kSignals) sigaddset(&act.sa_mask, s);
@@ -169,12 +169,13 @@ void unregister_temporary(int slot) {
 
 void check_output_path(const fs::path& file, std::string_view field) {
     bool exists = false;
-    struct stat st{};
+    struct stat st = {};
     resolve_target(file, std::string(field), exists, st);
 }
 
 bool same_file(const fs::path& a, const fs::path& b) {
-    struct stat sa{}, sb{};
+    struct stat sa = {};
+    struct stat sb = {};
     if (a.empty() || b.empty() || ::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0)
         return false;
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
@@ -182,15 +183,15 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 void refuse_overwriting(const fs::path& output, const fs::path& input, std::string_view field) {
     if (same_file(output, input))
-        throw InputError(output.string(), std::string(field),
-                         "is the same file as the input " + input.string() +
-                             "; refusing to overwrite it");
+        throw InputError(
+            output.string(), std::string(field),
+            "is the same file as the input " + input.string() + "; refusing to overwrite it");
 }
 
 AtomicFile::AtomicFile(const fs::path& file, std::string field)
     : file_(file), field_(std::move(field)) {
     bool exists = false;
-    struct stat st{};
+    struct stat st = {};
     target_ = resolve_target(file, field_, exists, st);
     std::string name = temporary_template(target_);
     std::vector<char> buf(name.begin(), name.end());
@@ -198,7 +199,8 @@ AtomicFile::AtomicFile(const fs::path& file, std::string field)
     fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
     if (fd_ < 0) {
         const int e = errno;
-        throw InputError(file_.string(), field_, reason("cannot create a file in its directory", e));
+        throw InputError(file_.string(), field_,
+                         reason("cannot create a file in its directory", e));
     }
     temporary_ = buf.data();
     slot_ = register_temporary(temporary_.string());
@@ -207,7 +209,9 @@ AtomicFile::AtomicFile(const fs::path& file, std::string field)
     buffer_.reserve(64 * 1024);
 }
 
-AtomicFile::~AtomicFile() { abandon(); }
+AtomicFile::~AtomicFile() {
+    abandon();
+}
 
 void AtomicFile::abandon() noexcept {
     if (fd_ >= 0) ::close(fd_);
@@ -259,14 +263,13 @@ void AtomicFile::commit() {
     // The target may have changed since the constructor looked at it; look again just before.
     try {
         bool exists = false;
-        struct stat st{};
+        struct stat st = {};
         resolve_target(file_, field_, exists, st);
     } catch (const InputError&) {
         abandon();
         throw;
     }
-    if (::rename(temporary_.c_str(), target_.c_str()) != 0)
-        fail("cannot replace the file", errno);
+    if (::rename(temporary_.c_str(), target_.c_str()) != 0) fail("cannot replace the file", errno);
     temporary_.clear();  // it is the target now
     abandon();
     // Make the rename itself durable; the file is complete either way, so a failure here (a file

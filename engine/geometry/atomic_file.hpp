@@ -41,7 +41,7 @@ void refuse_overwriting(const std::filesystem::path& output, const std::filesyst
 // A file being written: construct (checks the target, creates the temporary), write(), commit().
 // Destroyed without commit() (an exception, an early return), it removes its temporary.
 class AtomicFile {
-public:
+  public:
     // Throws InputError naming `file` and `field` (an option such as "--record", or "").
     explicit AtomicFile(const std::filesystem::path& file, std::string field = {});
     ~AtomicFile();
@@ -57,7 +57,7 @@ public:
     const std::filesystem::path& target() const { return target_; }
     const std::filesystem::path& temporary() const { return temporary_; }
 
-private:
+  private:
     [[noreturn]] void fail(const std::string& what, int error);
     void write_all(const char* p, std::size_t n);
     void abandon() noexcept;

@@ -204,10 +204,12 @@ std::filesystem::path App::session_output(const Session& session, const std::str
     namespace fs = std::filesystem;
     // The script's paths are relative without ".." (parse_session); what remains is a symbolic
     // link inside out_dir that points elsewhere.
-    std::error_code ec;
-    const fs::path base = fs::weakly_canonical(fs::absolute(options_.out_dir), ec);
-    const fs::path file = fs::weakly_canonical(fs::absolute(options_.out_dir / name), ec);
-    if (ec) throw InputError(session.file, where, name + ": " + ec.message());
+    std::error_code ec1, ec2;
+    const fs::path base = fs::weakly_canonical(fs::absolute(options_.out_dir), ec1);
+    const fs::path file = fs::weakly_canonical(fs::absolute(options_.out_dir / name), ec2);
+    if (ec1 || ec2 || base.empty())
+        throw InputError(session.file, where,
+                         name + ": cannot resolve the path: " + (ec1 ? ec1 : ec2).message());
     const auto [b, f] = std::mismatch(base.begin(), base.end(), file.begin(), file.end());
     if (b != base.end() || f == file.end())
         throw InputError(session.file, where,

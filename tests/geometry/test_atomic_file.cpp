@@ -30,7 +30,9 @@ fs::path scratch() {
     return d;
 }
 
-void put(const fs::path& f, const std::string& text) { std::ofstream(f, std::ios::binary) << text; }
+void put(const fs::path& f, const std::string& text) {
+    std::ofstream(f, std::ios::binary) << text;
+}
 
 std::string slurp(const fs::path& f) {
     std::ifstream in(f, std::ios::binary);
@@ -59,7 +61,7 @@ TEST(AtomicFile, ReplacesTheFileAndKeepsItsPermissions) {
     ASSERT_EQ(::chmod(f.c_str(), 0640), 0);
     write_file_atomically(f, "new text");
     EXPECT_EQ(slurp(f), "new text");
-    struct stat st{};
+    struct stat st = {};
     ASSERT_EQ(::stat(f.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 07777, 0640u);
     EXPECT_EQ(names_in(d), std::set<std::string>{"out.txt"});
@@ -70,7 +72,7 @@ TEST(AtomicFile, ANewFileGetsTheUmaskPermissionsNotMkstemps) {
     const mode_t old = ::umask(027);
     write_file_atomically(f, "x");
     ::umask(old);
-    struct stat st{};
+    struct stat st = {};
     ASSERT_EQ(::stat(f.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 07777, 0640u);  // 0666 & ~027; mkstemp alone gives 0600
 }
@@ -150,8 +152,9 @@ TEST(AtomicFile, RefusesADirectoryAndAFifoAndLeavesThemAlone) {
     const fs::path d = scratch();
     const fs::path dir = d / "dir.png";
     fs::create_directories(dir / "inner");
-    EXPECT_NE(error_of([&] { write_file_atomically(dir, "x", "--out"); })
-                  .find("dir.png: --out: is a directory, not a regular file; refusing to replace it"),
+    EXPECT_NE(error_of([&] {
+                  write_file_atomically(dir, "x", "--out");
+              }).find("dir.png: --out: is a directory, not a regular file; refusing to replace it"),
               std::string::npos);
     EXPECT_TRUE(fs::is_directory(dir / "inner"));
     const fs::path fifo = d / "pipe.csv";
@@ -171,8 +174,9 @@ TEST(AtomicFile, RefusesACharacterDevice) {
     const fs::path dev = d / "full";
     if (::mknod(dev.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
         GTEST_SKIP() << "cannot create a device node here: " << std::strerror(errno);
-    EXPECT_NE(error_of([&] { write_file_atomically(dev, "x", "--out"); })
-                  .find("is a character device, not a regular file"),
+    EXPECT_NE(error_of([&] {
+                  write_file_atomically(dev, "x", "--out");
+              }).find("is a character device, not a regular file"),
               std::string::npos);
     EXPECT_TRUE(fs::is_character_file(dev));
     EXPECT_EQ(names_in(d), std::set<std::string>{"full"});
@@ -189,8 +193,9 @@ TEST(AtomicFile, WritesThroughASymbolicLinkAndKeepsTheLink) {
     EXPECT_EQ(names_in(d / "real"), std::set<std::string>{"scene.json"});
     // A link to nothing is refused, not replaced by a file.
     fs::create_symlink("real/missing.json", d / "dangling.json");
-    EXPECT_NE(error_of([&] { write_file_atomically(d / "dangling.json", "x"); })
-                  .find("symbolic link to a missing file"),
+    EXPECT_NE(error_of([&] {
+                  write_file_atomically(d / "dangling.json", "x");
+              }).find("symbolic link to a missing file"),
               std::string::npos);
     EXPECT_TRUE(fs::is_symlink(d / "dangling.json"));
     EXPECT_FALSE(fs::exists(d / "real" / "missing.json"));
@@ -260,8 +265,9 @@ TEST(AtomicFile, SameFileComparesIdentityNotSpelling) {
     EXPECT_TRUE(same_file(d / "soft.json", d / "a.json"));
     EXPECT_FALSE(same_file(d / "a.json", d / "b.json"));  // equal contents, different files
     EXPECT_FALSE(same_file(d / "a.json", d / "missing.json"));
-    EXPECT_NE(error_of([&] { refuse_overwriting(d / "hard.json", d / "a.json", "--out"); })
-                  .find("--out: is the same file as the input"),
+    EXPECT_NE(error_of([&] {
+                  refuse_overwriting(d / "hard.json", d / "a.json", "--out");
+              }).find("--out: is the same file as the input"),
               std::string::npos);
     EXPECT_NO_THROW(refuse_overwriting(d / "new.png", d / "a.json", "--out"));
 }
@@ -301,7 +307,7 @@ TEST(AtomicFile, SigtermRemovesTheTemporaryAndEndsTheProcessAsTheSignalWould) {
 // otherwise its own.
 TEST(AtomicFile, TheSignalHandlerIsInstalledOnlyWhileATemporaryIsOpen) {
     const auto handler = [] {
-        struct sigaction now{};
+        struct sigaction now = {};
         sigaction(SIGTERM, nullptr, &now);
         return now.sa_handler;
     };

@@ -85,7 +85,8 @@ TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
     for (char c : text) lines += c == '\n';
     EXPECT_EQ(lines, 1u + 31u * 50u);  // header + (initial + 30 ticks) x 50 agents
     EXPECT_EQ(text.rfind("tick,time,agent,shape,x,y,heading,vx,vy\n", 0), 0u);
-    EXPECT_FALSE(fs::exists(tmp_dir() / "a.csv.tmp-record"));
+    for (const auto& e : fs::directory_iterator(tmp_dir()))  // no temporary left behind
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
 TEST(CmdRun, RefusesToOverwriteTheScenarioFile) {

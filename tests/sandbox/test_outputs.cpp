@@ -124,8 +124,9 @@ TEST(Outputs, RecordRefusesTheScenarioUnderAnotherName) {
     const fs::path s = copy_scenario(d);
     const std::string before = slurp(s);
     fs::create_symlink(s.filename(), d / "link.csv");
-    const Run r = sandbox({"run", s.string(), "--steps", "2", "--record", (d / "link.csv").string()},
-                          d.parent_path() / "log");
+    const Run r =
+        sandbox({"run", s.string(), "--steps", "2", "--record", (d / "link.csv").string()},
+                d.parent_path() / "log");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--record: is the same file as the input"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(s), before);
@@ -147,6 +148,20 @@ TEST(Outputs, SessionRecordingMayNotReplaceTheScriptOrTheScenario) {
             << r.err;
     }
     EXPECT_EQ(slurp(script), before);
+}
+
+// A shape file whose picture would be written over it (DIR/<name>.svg is the input itself).
+TEST(Outputs, CtmatRefusesAPictureOverItsShapeFile) {
+    const fs::path d = scratch() / "w";
+    fs::create_directories(d);
+    const fs::path shape = d / "sedan.svg";  // JSON inside, named "sedan"
+    fs::copy_file(fs::path(MATRVO_ASSETS_DIR) / "shapes" / "sedan.json", shape);
+    const std::string before = slurp(shape);
+    const Run r = sandbox({"ctmat", shape.string(), "--svg", d.string()}, d.parent_path() / "log");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--svg: is the same file as the input"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(shape), before);
+    EXPECT_EQ(names_in(d), std::set<std::string>{"sedan.svg"});
 }
 
 // ---- outputs that are not regular files -----------------------------------------------------
@@ -205,9 +220,9 @@ TEST(Outputs, FilesNamedLikeTemporariesBesideTheTargetAreUntouched) {
     std::ofstream(d / "X.csv") << "old trajectory";
     std::ofstream(d / "X.png") << "old picture";
     const fs::path log = d.parent_path() / "log";
-    ASSERT_EQ(sandbox({"run", s.string(), "--steps", "3", "--record", (d / "X.csv").string()}, log)
-                  .code,
-              0);
+    ASSERT_EQ(
+        sandbox({"run", s.string(), "--steps", "3", "--record", (d / "X.csv").string()}, log).code,
+        0);
     ASSERT_EQ(sandbox({"shot", s.string(), "--out", (d / "X.png").string(), "--size", "64x64",
                        "--no-panels"},
                       log)
@@ -341,8 +356,8 @@ struct Edit {
 TEST(Outputs, SessionSavePathsThatLeaveOutAreRefusedAtLoad) {
     Edit e;
     const std::string before = slurp(e.scenario);
-    for (const std::string& p : {"../outside/x.json", "sub/../../x.json",
-                                 (e.outside / "x.json").string()}) {
+    for (const std::string& p :
+         {"../outside/x.json", "sub/../../x.json", (e.outside / "x.json").string()}) {
         const Run r = e.play(R"({"type": "save", "path": ")" + p + R"("})");
         EXPECT_EQ(r.code, 2) << p;
         EXPECT_NE(r.err.find("/events/0/path: '" + p + "' leaves the --out directory"),
@@ -357,7 +372,8 @@ TEST(Outputs, SessionSavePathsThatLeaveOutAreRefusedAtLoad) {
 TEST(Outputs, ASessionSaveThroughASymlinkOutOfOutIsRefused) {
     Edit e;
     fs::create_directory_symlink(e.outside, e.out / "escape");
-    const Run r = e.play(R"({"type": "save", "path": "escape/x.json"}, {"type": "save", "path": "in.json"})");
+    const Run r =
+        e.play(R"({"type": "save", "path": "escape/x.json"}, {"type": "save", "path": "in.json"})");
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("outside --out"), std::string::npos) << r.err;
     EXPECT_EQ(r.out.find("outside --out"), std::string::npos) << r.out;

@@ -193,12 +193,13 @@ TEST(Scenario, SaveNeverDestroysTheOldFile) {
     ScenarioAgent a;
     a.shape = "sedan";
     s.agents.push_back(a);
-    // The target is a directory: the rename fails, nothing is left behind.
+    // The target is a directory: refused, nothing is left behind.
     const fs::path dir = tmp_dir() / "occupied.json";
     fs::create_directories(dir / "inner");
     EXPECT_THROW(save_scenario(s, dir), InputError);
     EXPECT_TRUE(fs::is_directory(dir / "inner"));
-    EXPECT_FALSE(fs::exists(tmp_dir() / "occupied.json.tmp-save"));
+    for (const auto& e : fs::directory_iterator(tmp_dir()))
+        EXPECT_EQ(e.path().filename().string().find("occupied.json.tmp"), std::string::npos);
     // A directory that does not exist: clear error.
     EXPECT_THROW(save_scenario(s, tmp_dir() / "no" / "such" / "dir.json"), InputError);
     // A normal save replaces the file.
