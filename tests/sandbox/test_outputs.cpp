@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,15 +77,15 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& dir) {
     return pid;
 }
 
-struct Run {
+struct Outcome {
     int code = -1;
     std::string out, err;
 };
 
 // Runs to the end; the logs live in `logs` (a directory apart from the one under test).
-Run sandbox(const std::vector<std::string>& args, const fs::path& logs) {
+Outcome sandbox(const std::vector<std::string>& args, const fs::path& logs) {
     fs::create_directories(logs);
-    Run r;
+    Outcome r;
     const pid_t pid = spawn(args, logs);
     if (pid < 0) return r;
     int status = 0;
@@ -110,7 +111,8 @@ TEST(Outputs, ShotRefusesToReplaceItsScenario) {
     fs::create_hard_link(s, d / "alias.json");
     // The same file under three spellings: itself, a path through "..", a hard link.
     for (const fs::path& out : {s, d / "sub" / ".." / s.filename(), d / "alias.json"}) {
-        const Run r = sandbox({"shot", s.string(), "--out", out.string()}, d.parent_path() / "log");
+        const Outcome r =
+            sandbox({"shot", s.string(), "--out", out.string()}, d.parent_path() / "log");
         EXPECT_EQ(r.code, 2) << out;
         EXPECT_NE(r.err.find("--out: is the same file as the input"), std::string::npos) << r.err;
         EXPECT_EQ(slurp(s), before);
@@ -124,7 +126,7 @@ TEST(Outputs, RecordRefusesTheScenarioUnderAnotherName) {
     const fs::path s = copy_scenario(d);
     const std::string before = slurp(s);
     fs::create_symlink(s.filename(), d / "link.csv");
-    const Run r =
+    const Outcome r =
         sandbox({"run", s.string(), "--steps", "2", "--record", (d / "link.csv").string()},
                 d.parent_path() / "log");
     EXPECT_EQ(r.code, 2);
@@ -140,9 +142,9 @@ TEST(Outputs, SessionRecordingMayNotReplaceTheScriptOrTheScenario) {
     std::ofstream(script) << R"({"events": [{"type": "wait", "frames": 1}]})";
     const std::string before = slurp(script);
     for (const fs::path& rec : {script, s}) {
-        const Run r = sandbox({"edit", s.string(), "--headless", "--script", script.string(),
-                               "--out", d.string(), "--record-session", rec.string()},
-                              d.parent_path() / "log");
+        const Outcome r = sandbox({"edit", s.string(), "--headless", "--script", script.string(),
+                                   "--out", d.string(), "--record-session", rec.string()},
+                                  d.parent_path() / "log");
         EXPECT_EQ(r.code, 2) << rec;
         EXPECT_NE(r.err.find("--record-session: is the same file as the input"), std::string::npos)
             << r.err;
@@ -157,7 +159,8 @@ TEST(Outputs, CtmatRefusesAPictureOverItsShapeFile) {
     const fs::path shape = d / "sedan.svg";  // JSON inside, named "sedan"
     fs::copy_file(fs::path(MATRVO_ASSETS_DIR) / "shapes" / "sedan.json", shape);
     const std::string before = slurp(shape);
-    const Run r = sandbox({"ctmat", shape.string(), "--svg", d.string()}, d.parent_path() / "log");
+    const Outcome r =
+        sandbox({"ctmat", shape.string(), "--svg", d.string()}, d.parent_path() / "log");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--svg: is the same file as the input"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(shape), before);
@@ -173,7 +176,7 @@ TEST(Outputs, AFifoOrADirectoryIsRefusedAndLeftAsItWas) {
     const fs::path fifo = d / "pipe";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     const fs::path log = d.parent_path() / "log";
-    Run r = sandbox({"shot", s.string(), "--out", fifo.string()}, log);
+    Outcome r = sandbox({"shot", s.string(), "--out", fifo.string()}, log);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("pipe: --out: is a FIFO, not a regular file"), std::string::npos) << r.err;
     r = sandbox({"shot", s.string(), "--out", (d / "dir.png").string()}, log);
@@ -200,7 +203,7 @@ TEST(Outputs, ACharacterDeviceIsRefusedByShotAndRecord) {
     for (const auto& args : std::vector<std::vector<std::string>>{
              {"shot", s.string(), "--out", dev.string()},
              {"run", s.string(), "--steps", "2", "--record", dev.string()}}) {
-        const Run r = sandbox(args, log);
+        const Outcome r = sandbox(args, log);
         EXPECT_EQ(r.code, 2) << args[0];
         EXPECT_NE(r.err.find("is a character device, not a regular file"), std::string::npos)
             << r.err;
@@ -344,7 +347,7 @@ struct Edit {
         fs::create_directories(outside);
         scenario = copy_scenario(dir, "hallway.json");
     }
-    Run play(const std::string& events) {
+    Outcome play(const std::string& events) {
         const fs::path script = dir / "script.json";
         std::ofstream(script) << R"({"events": [)" << events << "]}";
         return sandbox({"edit", scenario.string(), "--headless", "--size", "640x400", "--script",
@@ -356,9 +359,9 @@ struct Edit {
 TEST(Outputs, SessionSavePathsThatLeaveOutAreRefusedAtLoad) {
     Edit e;
     const std::string before = slurp(e.scenario);
-    for (const std::string& p :
-         {"../outside/x.json", "sub/../../x.json", (e.outside / "x.json").string()}) {
-        const Run r = e.play(R"({"type": "save", "path": ")" + p + R"("})");
+    for (const std::string& p : std::vector<std::string>{"../outside/x.json", "sub/../../x.json",
+                                                         (e.outside / "x.json").string()}) {
+        const Outcome r = e.play(R"({"type": "save", "path": ")" + p + R"("})");
         EXPECT_EQ(r.code, 2) << p;
         EXPECT_NE(r.err.find("/events/0/path: '" + p + "' leaves the --out directory"),
                   std::string::npos)
@@ -372,7 +375,7 @@ TEST(Outputs, SessionSavePathsThatLeaveOutAreRefusedAtLoad) {
 TEST(Outputs, ASessionSaveThroughASymlinkOutOfOutIsRefused) {
     Edit e;
     fs::create_directory_symlink(e.outside, e.out / "escape");
-    const Run r =
+    const Outcome r =
         e.play(R"({"type": "save", "path": "escape/x.json"}, {"type": "save", "path": "in.json"})");
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("outside --out"), std::string::npos) << r.err;
@@ -384,7 +387,7 @@ TEST(Outputs, ASessionSaveThroughASymlinkOutOfOutIsRefused) {
 TEST(Outputs, FailedSessionSavesGoToStderrWithTheReason) {
     Edit e;
     ASSERT_EQ(::mkfifo((e.out / "pipe.json").c_str(), 0600), 0);
-    const Run r = e.play(R"({"type": "save", "path": "pipe.json"})");
+    const Outcome r = e.play(R"({"type": "save", "path": "pipe.json"})");
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("/events/0: save failed: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("pipe.json: is a FIFO, not a regular file"), std::string::npos) << r.err;
