@@ -123,7 +123,8 @@ struct Simulation::Impl {
     std::map<std::pair<const ShapeModel*, double>, std::uint32_t> kind_of;
     std::vector<std::unique_ptr<ErvoTable>> ervo;  // kinds^2 when built
     std::size_t ervo_kinds = 0;
-    std::unique_ptr<MinkowskiTable> tuple_table;   // matrvo-pre; shape ids = kind indices
+    // matrvo-pre; shape ids = kind indices. Shared so that constraints() can read it from a copy.
+    std::shared_ptr<MinkowskiTable> tuple_table;
     std::size_t tuple_table_kinds = 0;
 
     // Dense per-step arrays (index = dense agent index).
@@ -216,7 +217,7 @@ struct Simulation::Impl {
     // matrvo-pre: register every new shape kind (in kind order, so table ids equal kind ids).
     void ensure_tuple_table() {
         if (params.method != Method::matrvo_pre) return;
-        if (!tuple_table) tuple_table = std::make_unique<MinkowskiTable>();
+        if (!tuple_table) tuple_table = std::make_shared<MinkowskiTable>();
         for (; tuple_table_kinds < kinds.size(); ++tuple_table_kinds)
             tuple_table->add_shape(kinds[tuple_table_kinds].steer_ctmat);
     }
@@ -723,14 +724,26 @@ std::size_t Simulation::table_memory_bytes() const {
 const StepStats& Simulation::stats() const { return impl_->stats; }
 
 std::vector<HalfPlane> Simulation::constraints(AgentId id, double dt) const {
-    Impl& m = *impl_;
-    m.agent(id);  // validates the id before any work
-    m.ensure_threads();
-    m.ensure_ervo_tables();
-    m.ensure_tuple_table();
+    // Everything is computed in a private copy of the agents, shapes and obstacles: the last
+    // step's neighbours, preferred velocities and per-step arrays stay as they were, and
+    // concurrent calls write nothing shared. Tables that are complete are read, not copied.
+    const Impl& live = *impl_;
+    impl_->agent(id);  // validates the id before any work (reads only)
+    Impl m(live.params);
+    m.slots = live.slots;
+    m.kinds = live.kinds;
+    m.obstacles = live.obstacles;
     m.rebuild_edges();
+    const bool ervo_ready = live.ervo_kinds == live.kinds.size();
+    if (!ervo_ready) m.ensure_ervo_tables();
+    if (live.tuple_table_kinds == live.kinds.size()) {
+        m.tuple_table = live.tuple_table;
+        m.tuple_table_kinds = live.tuple_table_kinds;
+    }
+    m.ensure_tuple_table();  // a private table when the shared one lacks a kind
     m.prepare(dt);
-    const ConstraintFrame f = m.frame(dt);
+    ConstraintFrame f = m.frame(dt);
+    if (ervo_ready) f.ervo = live.ervo;
     WorkerScratch w;
     m.build_lines(f, m.agent(id).dense, w);
     return w.lines;
