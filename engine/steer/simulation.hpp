@@ -148,7 +148,10 @@ public:
     const StepStats& stats() const;
 
     // The velocity constraints that agent `id` would receive now (obstacle lines first, then
-    // agent lines), for tests, debugging and drawing. Allocates; not for the hot path.
+    // agent lines), for tests, debugging and drawing. Allocates; not for the hot path. Changes
+    // nothing (neighbours(), preferred_velocity() etc. still describe the last step) and may be
+    // called from several threads at once. Copies the state, O(agents); before the first step of
+    // ervo or matrvo-pre, when their tables are not built yet, it builds private ones each call.
     std::vector<HalfPlane> constraints(AgentId id, double dt) const;
 
 private:

@@ -98,10 +98,11 @@ TEST_P(ConstConstraints, DoNotChangeTheTrajectory) {
     std::vector<AgentId> ids, ids2;
     fill(plain, ids);
     fill(asked, ids2);
+    // Asked after each step (from the second step on the tables are complete and shared).
     for (int s = 0; s < 30; ++s) {
         plain.step(0.1);
-        for (const AgentId id : ids2) (void)asked.constraints(id, 0.05);
         asked.step(0.1);
+        for (const AgentId id : ids2) (void)asked.constraints(id, 0.05);
     }
     for (std::size_t i = 0; i < ids.size(); ++i) {
         EXPECT_EQ(plain.position(ids[i]), asked.position(ids2[i])) << "agent " << i;
