@@ -2,7 +2,8 @@ include(GoogleTest)
 # One test executable per layer: tests/<layer>/*.cpp -> test_<layer>.
 set(MATRVO_TEST_DEFS MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}"
     MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}" MATRVO_SANDBOX_EXE="$<TARGET_FILE:sandbox>"
-    MATRVO_TEST_TMP_BASE="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    MATRVO_TEST_TMP_BASE="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    MATRVO_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 function(matrvo_test layer)

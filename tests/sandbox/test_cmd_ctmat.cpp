@@ -89,6 +89,33 @@ double hull_excess(const Disc& a, const Disc& b, const Vec& p) {
     return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
 }
 
+// Area of the convex hull of two discs: with d the distance of the centres, the outer tangents
+// make the angle alpha = asin((r1 - r2) / d) with the centre line and have length L = d cos alpha;
+// the hull is a sector of disc 1 of angle pi + 2 alpha, one of disc 2 of angle pi - 2 alpha and two
+// right trapezoids of parallel sides r1, r2 and height L. One disc inside the other: its area.
+double hull_area(const Disc& a, const Disc& b) {
+    const Disc& big = a.r >= b.r ? a : b;
+    const Disc& small = a.r >= b.r ? b : a;
+    const double d = std::hypot(a.c[0] - b.c[0], a.c[1] - b.c[1]);
+    if (d + small.r <= big.r) return std::numbers::pi * big.r * big.r;
+    const double alpha = std::asin((big.r - small.r) / d);
+    const double len = d * std::cos(alpha);
+    return 0.5 * big.r * big.r * (std::numbers::pi + 2 * alpha) +
+           0.5 * small.r * small.r * (std::numbers::pi - 2 * alpha) + (big.r + small.r) * len;
+}
+
+TEST(CmdCtmatCheck, HullAreaKnownAnswers) {
+    // Stadium: two unit discs 2 apart: pi + 2 x 2.
+    EXPECT_NEAR(hull_area({{-1, 0}, 1}, {{1, 0}, 1}), std::numbers::pi + 4.0, 1e-12);
+    // A disc inside the other, and one disc with itself.
+    EXPECT_NEAR(hull_area({{0, 0}, 2}, {{0.5, 0}, 1}), 4 * std::numbers::pi, 1e-12);
+    EXPECT_NEAR(hull_area({{3, 1}, 0.5}, {{3, 1}, 0.5}), 0.25 * std::numbers::pi, 1e-12);
+    // Radii 2 and 1 at distance 2: alpha = 30 degrees, L = sqrt 3:
+    // 2 (pi + pi/3) + 0.5 (pi - pi/3) + 3 sqrt 3 = 3 pi + 3 sqrt 3.
+    EXPECT_NEAR(hull_area({{0, 0}, 2}, {{2, 0}, 1}), 3 * std::numbers::pi + 3 * std::sqrt(3.0),
+                1e-12);
+}
+
 // Whole-document checks on one shape of the --json output.
 void check_shape_json(const json& s) {
     SCOPED_TRACE(s.at("name").get<std::string>());
@@ -157,9 +184,18 @@ void check_shape_json(const json& s) {
     EXPECT_NEAR(ratio.at("disc").get<double>(), std::numbers::pi * dr * dr / area, 1e-12);
     EXPECT_NEAR(ratio.at("ellipse").get<double>(), std::numbers::pi * ea * eb / area, 1e-12);
     // The union of tuples contains the polygon, so its area ratio is at least 1 (up to the
-    // documented integration error), and it is bounded by the sum of the tuple areas.
-    EXPECT_GE(ratio.at("ctmat").get<double>(), 1.0 - 1e-3);
-    EXPECT_GE(s.at("build_ms").get<double>(), 0.0);
+    // documented integration error); it is at least the largest tuple's and at most the sum of
+    // the tuple areas.
+    const double ctmat_ratio = ratio.at("ctmat").get<double>();
+    EXPECT_GE(ctmat_ratio, 1.0 - 1e-3);
+    double sum = 0.0, largest = 0.0;
+    for (const auto& [i, j] : tuples) {
+        const double a = hull_area(circles[i], circles[j]);
+        sum += a;
+        largest = std::max(largest, a);
+    }
+    EXPECT_LE(ctmat_ratio, sum / area * (1 + 1e-3));
+    EXPECT_GE(ctmat_ratio, largest / area * (1 - 1e-3));
 }
 
 // The containment check above is only as good as hull_excess: known answers for a stadium

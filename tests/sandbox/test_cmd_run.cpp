@@ -56,9 +56,36 @@ TEST(CmdRun, JsonSummaryHasTheRequiredFields) {
     for (const char* k : {"reached_goal", "exact_collision_pairs", "exact_collision_ticks",
                           "mean_step_ms", "max_step_ms", "completion_time"})
         EXPECT_TRUE(j.contains(k)) << k;
-    EXPECT_LE(j["reached_goal"].get<int>(), 50);
-    EXPECT_GE(j["mean_step_ms"].get<double>(), 0.0);
+    // 20 ticks are 2 s: at 3 m/s at most, nobody has crossed the 50 m ring to the antipode.
+    EXPECT_EQ(j["reached_goal"], 0);
+    EXPECT_TRUE(j["completion_time"].is_null());
+    EXPECT_DOUBLE_EQ(j["time"].get<double>(), 20 * 0.1);
     EXPECT_EQ(j["table_memory_bytes"], 0);  // orca has no tables
+}
+
+// Two rods that nothing steers (max_neighbours 0, 10 m apart) each drive 5 m at their preferred
+// 1 m/s (braking starts only within 0.5 m of the goal: sqrt(2 * 1 m/s^2 * 0.5 m) = 1 m/s) and
+// count as arrived within 0.55 m: after 45 ticks of 0.1 m (0.5 m left), not after 44 (0.6 m).
+// The run stops there: 45 steps, completion at 4.5 s, both at their goals, no collision.
+TEST(CmdRun, TwoRodsArriveWhenComputedByHand) {
+    const fs::path dir = tmp_dir() / "rods";
+    fs::create_directories(dir / "shapes");
+    std::ofstream(dir / "shapes" / "rod.json")
+        << R"({"name": "rod", "vertices": [[-2, -0.15], [2, -0.15], [2, 0.15], [-2, 0.15]]})";
+    std::ofstream(dir / "two_rods.json") << R"({
+      "name": "two_rods", "shapes_dir": "shapes", "duration": 60,
+      "params": {"max_neighbours": 0, "time_step": 0.1},
+      "agent_defaults": {"max_speed": 2.0, "pref_speed": 1.0, "goal_radius": 0.55},
+      "agents": [
+        {"shape": "rod", "position": [0, 0], "goal": [5, 0]},
+        {"shape": "rod", "position": [0, 10], "heading": 1.5707963267948966, "goal": [0, 15]}]})";
+    const auto r = sandbox("run " + (dir / "two_rods.json").string() + " --steps 60 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["steps"], 45);
+    EXPECT_EQ(j["reached_goal"], 2);
+    EXPECT_NEAR(j["completion_time"].get<double>(), 4.5, 1e-9);
+    EXPECT_EQ(j["exact_collision_pairs"], 0);
 }
 
 // matrvo-pre reports the memory of its Minkowski-sum tables; matrvo has none.

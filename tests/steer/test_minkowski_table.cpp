@@ -241,7 +241,7 @@ TEST(MatrvoPre, EncountersReachGoalsWithoutExactOverlap) {
 // state, matrvo-pre gives one line per tuple pair like matrvo, each within a few centimetres
 // per second of it (relative velocity space) for metre-sized tuples.
 TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
-    for (Method m : {Method::matrvo, Method::matrvo_pre}) EXPECT_FALSE(method_name(m).empty());
+    EXPECT_EQ(method_name(Method::matrvo_pre), "matrvo-pre");
     EXPECT_EQ(parse_method("matrvo-pre"), Method::matrvo_pre);
     SimParams p;
     p.method = Method::matrvo;
@@ -262,10 +262,12 @@ TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
     const auto pre = sim.constraints(ia, 0.1);
     ASSERT_EQ(exact.size(), pre.size());
     ASSERT_GT(exact.size(), 0u);
+    // Directions within half a 5 degree bin (1 - cos 2.5 deg = 9.5e-4), offsets within 3 cm/s
+    // (measured: at most 0.46 degrees and 5 mm/s for this pair).
     for (std::size_t i = 0; i < exact.size(); ++i) {
-        EXPECT_NEAR(exact[i].direction.dot(pre[i].direction), 1.0, 0.02);
+        EXPECT_NEAR(exact[i].direction.dot(pre[i].direction), 1.0, 1 - std::cos(2.5 * M_PI / 180));
         // Signed offset of the lines' points across the exact line.
-        EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.1);
+        EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.03);
     }
 }
 

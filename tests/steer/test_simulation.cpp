@@ -263,9 +263,12 @@ TEST_P(ObstacleAvoidance, ExactOutlineNeverEntersConvexOrNonConvexObstacles) {
             for (std::size_t j = i + 1; j < ids.size(); ++j)
                 ASSERT_FALSE(test::outlines_overlap(sim, ids[i], ids[j])) << "step " << s;
     }
-    int reached = 0;
-    for (const AgentId id : ids) reached += sim.reached_goal(id) ? 1 : 0;
-    EXPECT_GE(reached, 1);  // local planners may stay behind the wall; at least the free lane
+    // The lanes at y = -1 (2 m above the wall's lower end: a side step clears it) and y = 2.2
+    // (above the wall's top at 1.5) arrive. The lane at y = 0.6 meets the wall's flat face
+    // head-on, the local minimum of every reciprocal method (no route planner here), and is not
+    // required to.
+    EXPECT_TRUE(sim.reached_goal(ids[0])) << "lane y = -1";
+    EXPECT_TRUE(sim.reached_goal(ids[2])) << "lane y = 2.2";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance,

@@ -26,8 +26,7 @@ std::vector<int> visit(ThreadPool& pool, std::size_t n, std::size_t grain) {
             return;
         }
         if (in_use[w].exchange(true)) ++shared_worker;
-        if (!(b < e && e <= n) || (split && e - b > std::max<std::size_t>(grain, 1)))
-            ++bad_chunks;
+        if (!(b < e && e <= n) || (split && e - b > std::max<std::size_t>(grain, 1))) ++bad_chunks;
         for (std::size_t i = b; i < e && i < n; ++i) ++count[i];
         in_use[w] = false;
     });

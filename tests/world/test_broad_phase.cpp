@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <random>
 #include <sstream>
 #include <string>
-#include <random>
 #include <utility>
 #include <vector>
 
@@ -53,8 +53,10 @@ Pairs without_ties(const Scene& s, const Pairs& pairs, double margin) {
 // The pairs only one side has, with their discs, at full precision.
 std::string describe_difference(const Scene& s, const Pairs& got, const Pairs& want) {
     Pairs missing, extra;
-    std::set_difference(want.begin(), want.end(), got.begin(), got.end(), std::back_inserter(missing));
-    std::set_difference(got.begin(), got.end(), want.begin(), want.end(), std::back_inserter(extra));
+    std::set_difference(want.begin(), want.end(), got.begin(), got.end(),
+                        std::back_inserter(missing));
+    std::set_difference(got.begin(), got.end(), want.begin(), want.end(),
+                        std::back_inserter(extra));
     std::ostringstream o;
     o.precision(17);
     auto disc = [&](int i) {
@@ -84,7 +86,8 @@ Scene random_scene(std::mt19937& rng, int n, double extent, double r_min, double
         Vec2 c(pos(rng), pos(rng));
         double r = std::exp(logr(rng));
         if (i > 0) {
-            const std::size_t k = std::uniform_int_distribution<std::size_t>(0, s.centres.size() - 1)(rng);
+            const std::size_t k =
+                std::uniform_int_distribution<std::size_t>(0, s.centres.size() - 1)(rng);
             const Vec2 ck = s.centres[k];
             const double rk = s.radii[k];
             switch (kind(rng)) {
@@ -104,7 +107,8 @@ Scene random_scene(std::mt19937& rng, int n, double extent, double r_min, double
                 case 4:  // concentric, different radius
                     c = ck;
                     break;
-                default: break;
+                default:
+                    break;
             }
         }
         s.centres.push_back(c);
@@ -121,9 +125,9 @@ TEST(BroadPhase, MatchesAllPairsOnRandomScenes) {
         double extent, r_min, r_max;
     };
     // Sparse and dense, tiny and huge discs, and a mix spanning four orders of magnitude.
-    const Case cases[] = {{0, 10, 1, 1},       {1, 10, 1, 1},          {2, 1, 0.5, 0.5},
-                          {7, 5, 0.1, 3},      {60, 100, 0.05, 0.5},   {300, 40, 0.2, 2.0},
-                          {500, 200, 0.01, 30}, {200, 1e4, 0.5, 5e3},  {1000, 300, 0.3, 1.5},
+    const Case cases[] = {{0, 10, 1, 1},        {1, 10, 1, 1},        {2, 1, 0.5, 0.5},
+                          {7, 5, 0.1, 3},       {60, 100, 0.05, 0.5}, {300, 40, 0.2, 2.0},
+                          {500, 200, 0.01, 30}, {200, 1e4, 0.5, 5e3}, {1000, 300, 0.3, 1.5},
                           {50, 1, 0.001, 100}};
     int nonempty = 0;
     for (unsigned seed : {1u, 2u, 3u, 17u, 4242u})

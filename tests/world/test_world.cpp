@@ -139,11 +139,85 @@ TEST(Audit, ProxiesNeverMissAnExactPrediction) {
         for (Representation rep : kRepresentations) {
             const auto& c = r.counts[static_cast<int>(rep)];
             EXPECT_EQ(c.false_negatives, 0u) << method_name(m) << " " << representation_name(rep);
-            EXPECT_LE(c.false_positives, c.predicted);
-            EXPECT_EQ(c.checked, r.counts[3].checked);
         }
-        EXPECT_EQ(r.counts[3].false_positives, 0u);
+        // Not vacuous: the ring does bring pairs within tau of an exact collision.
+        EXPECT_GT(r.counts[static_cast<int>(Representation::exact)].predicted, 0u) << method_name(m);
     }
+}
+
+// Four rods (4 m x 0.3 m, all along x; disc radius sqrt(2^2 + 0.15^2) = 2.0056, minimum ellipse
+// semi-axes 2 sqrt 2 = 2.83 and 0.15 sqrt 2 = 0.21) with max_neighbours 0, so that nothing steers:
+// each agent drives at its preferred 1 m/s straight to its goal, 0.1 m per tick.
+//   A (0, 0) -> +x,   B (0, 0.8) -> +x (beside A, 0.5 m between the bodies),
+//   C (9, 0) -> -x (head-on with A),   D (0, 30) without a goal (out of everyone's range).
+LoadedScenario four_rods() {
+    const fs::path d = tmp_dir();
+    std::ofstream(d / "shapes" / "rod.json")
+        << R"({"name": "rod", "vertices": [[-2, -0.15], [2, -0.15], [2, 0.15], [-2, 0.15]]})";
+    Scenario s;
+    s.name = "four_rods";
+    s.shapes_dir = "shapes";
+    s.max_neighbours = 0;
+    s.tau = 3.0;
+    s.neighbour_dist = 10.0;
+    s.agent_defaults.pref_speed = 1.0;
+    s.agent_defaults.max_speed = 2.0;
+    ScenarioAgent a;
+    a.shape = "rod";
+    a.params = s.agent_defaults;
+    ScenarioAgent b = a, c = a, e = a;
+    a.goal = Vec2(100, 0);
+    b.position = Vec2(0, 0.8);
+    b.goal = Vec2(100, 0.8);
+    c.position = Vec2(9, 0);
+    c.goal = Vec2(-100, 0);
+    e.position = Vec2(0, 30);
+    s.agents = {a, b, c, e};
+    return prepare_scenario(s, d / "four_rods.json", kShapes);
+}
+
+// The audit's counts for ticks 0..10, worked out by hand. Pairs within range (bounding discs
+// within neighbour_dist = 10 m): AB (gap < 0), AC (centres 9 - 0.2 t apart, gap <= 5), BC; never
+// D (gap > 25). So checked = 3 pairs x 11 ticks = 33 for every representation.
+//   AB, every tick: same velocity, so "collide within tau" = "overlap now". The discs overlap
+//     (0.8 < 4.01); ellipses (0.8 > 2 x 0.21), CTMAT and bodies do not: disc yes, false.
+//   AC, tick 0: at rest, apart: nobody predicts. Ticks 1..10: closing at 2 m/s with a gap
+//     between the bodies of 5 - 0.2 t <= 4.8 m, so contact in <= 2.4 s < tau: everyone says yes,
+//     rightly; no overlap yet.
+//   BC, tick 0: at rest, apart. Ticks 1..10: 0.8 m lateral offset > 0.3 (bodies), > 0.42
+//     (ellipses), > CTMAT width: no. The discs touch when the x gap is sqrt(4.011^2 - 0.8^2) =
+//     3.93 m, i.e. after (9 - 0.2 t - 3.93) / 2 <= 2.4 s < tau: disc yes, false.
+// disc: predicted 11 + 10 + 10 = 31, false 11 + 10 = 21, overlaps 11 (all false);
+// ellipse, CTMAT, exact: predicted 10 (AC), nothing false, no overlap.
+TEST(Audit, FourRodsCountedByHand) {
+    const LoadedScenario sc = four_rods();
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    Auditor audit;
+    audit.observe(w);
+    for (int t = 1; t <= 10; ++t) {
+        w.step();
+        audit.observe(w);
+    }
+    // The premise: nothing steered, each moved 1 m in 10 ticks.
+    EXPECT_NEAR(w.pose(0).position.x(), 1.0, 1e-5);
+    EXPECT_NEAR(w.pose(2).position.x(), 8.0, 1e-5);
+    EXPECT_NEAR(w.pose(1).position.y(), 0.8, 1e-6);
+    auto expect = [&](Representation rep, std::size_t predicted, std::size_t fp,
+                      std::size_t overlaps) {
+        const AuditCounts& c = audit.counts(rep);
+        SCOPED_TRACE(std::string(representation_name(rep)));
+        EXPECT_EQ(c.checked, 33u);
+        EXPECT_EQ(c.predicted, predicted);
+        EXPECT_EQ(c.false_positives, fp);
+        EXPECT_EQ(c.false_negatives, 0u);
+        EXPECT_EQ(c.overlaps, overlaps);
+        EXPECT_EQ(c.overlap_false_positives, overlaps);
+    };
+    expect(Representation::disc, 31, 21, 11);
+    expect(Representation::ellipse, 10, 0, 0);
+    expect(Representation::ctmat, 10, 0, 0);
+    expect(Representation::exact, 10, 0, 0);
+    EXPECT_DOUBLE_EQ(audit.counts(Representation::disc).fp_ratio(), 21.0 / 31.0);
 }
 
 }  // namespace
