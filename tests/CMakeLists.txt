@@ -26,6 +26,8 @@ matrvo_test(world matrvo_world)
 matrvo_test(sandbox matrvo_engine nlohmann_json::nlohmann_json)
 if(TARGET test_sandbox)
   add_dependencies(test_sandbox sandbox)
+  # The commands' pure helpers (header-only, e.g. cli/soak_check.hpp).
+  target_include_directories(test_sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox)
 endif()
 if(TARGET matrvo_frontend)
   matrvo_test(frontend matrvo_frontend)

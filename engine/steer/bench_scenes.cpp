@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "shape/shape_library.hpp"
+
 namespace matrvo {
 
 namespace {
@@ -51,6 +53,16 @@ std::vector<AgentDef> lattice_crossing(std::span<const ShapePtr> shapes, int n, 
         d.goal = d.position + (east ? Vec2(span, 0) : Vec2(0, span));
         out.push_back(d);
     }
+    return out;
+}
+
+std::vector<ShapePtr> mixed_bench_shapes(const ShapeLibrary& library) {
+    CtmatOptions opt;
+    opt.max_tuples = 3;
+    std::vector<ShapePtr> out;
+    for (const char* name :
+         {"sedan", "bicycle", "pedestrian", "wheelchair", "l_robot", "motorcycle"})
+        out.push_back(library.get(name, opt));
     return out;
 }
 

@@ -10,6 +10,7 @@
 
 namespace matrvo {
 
+class ShapeLibrary;
 using ShapePtr = std::shared_ptr<const ShapeModel>;
 
 // Agents on a circle, neighbours `spacing` metres apart along it, each heading to the
@@ -20,5 +21,9 @@ std::vector<AgentDef> antipodal_ring(std::span<const ShapePtr> shapes, int n, do
 // in a checkerboard pattern half the agents cross it toward +x, half toward +y, so that every
 // agent meets crossing traffic from its first step.
 std::vector<AgentDef> lattice_crossing(std::span<const ShapePtr> shapes, int n, double gap = 1.0);
+
+// The mixed outlines of the benchmarks and the soak (sedan, bicycle, pedestrian, wheelchair,
+// l_robot, motorcycle from `library`, CTMAT capped at 3 tuples: 1 to 3 per agent).
+std::vector<ShapePtr> mixed_bench_shapes(const ShapeLibrary& library);
 
 }  // namespace matrvo

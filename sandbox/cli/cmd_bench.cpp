@@ -37,10 +37,6 @@ struct BenchArgs {
     bool json = false;
 };
 
-// The shipped mixed outlines of the default bench (CTMAT capped at 3 tuples: 1-3 per agent).
-const char* const kMixedShapes[] = {"sedan",      "bicycle",   "pedestrian",
-                                    "wheelchair", "l_robot",   "motorcycle"};
-constexpr int kMixedMaxTuples = 3;
 // The elongated outline of --tuples K.
 const char* const kElongatedShape = "bus";
 
@@ -174,8 +170,7 @@ int bench(const BenchArgs& a) {
         opt.max_tuples = a.tuples;
         shapes.push_back(lib.get(kElongatedShape, opt));
     } else {
-        opt.max_tuples = kMixedMaxTuples;
-        for (const char* name : kMixedShapes) shapes.push_back(lib.get(name, opt));
+        shapes = matrvo::mixed_bench_shapes(lib);
     }
 
     std::vector<Row> rows;

@@ -334,9 +334,10 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
     const auto start = Clock::now();
     int shots = 0;
     bool quit = false;
-    for (long n = 0; !quit && (max_frames < 0 || n < max_frames); ++n) {
+    // On quit, the input that came before it is still applied (a Ctrl+S just before Ctrl+Q saves).
+    for (long n = 0; !(quit && queue.empty()) && (max_frames < 0 || n < max_frames); ++n) {
         SDL_Event ev;
-        while (SDL_PollEvent(&ev)) {
+        while (!quit && SDL_PollEvent(&ev)) {
             InputEvent e;
             const SDL_Keymod mods = SDL_GetModState();
             e.ctrl = mods & KMOD_CTRL;
@@ -361,6 +362,12 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
                     break;
                 case SDL_KEYDOWN:
                 case SDL_KEYUP:
+                    if (ev.key.keysym.scancode == SDL_SCANCODE_Q &&
+                        (ev.key.keysym.mod & KMOD_CTRL)) {
+                        // Ctrl+Q: as closing the window.
+                        quit = quit || ev.type == SDL_KEYDOWN;
+                        continue;
+                    }
                     if (ev.key.keysym.scancode == SDL_SCANCODE_F12 && ev.type == SDL_KEYDOWN) {
                         const std::string name = "shot_" + std::to_string(shots++);
                         screenshot(options_.out_dir / (name + ".png"));

@@ -210,13 +210,14 @@ void Editor::scene_input() {
         }
     }
     if (dragging_) {
-        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-            dragging_ = false;
-        } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+        // Move first, then end: a live release often arrives in the same frame as the last
+        // motion (one poll), and the agent must end where the button was released.
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
             const auto k = static_cast<std::size_t>(selected_);
             const Vec2 p = world - drag_offset_;
             doc_->live([&](Scenario& s) { doc_->explicit_agent(s, k).position = p; });
         }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging_ = false;
     } else if (!over_ui && tool_ == Tool::select && selected_ < 0 &&
                ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
         camera_.pan_pixels(Vec2(io.MouseDelta.x, io.MouseDelta.y));

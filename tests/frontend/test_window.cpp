@@ -1,15 +1,16 @@
 // The editor in a real SDL window (X11 driver) under Xvfb: the same script gives the same frames
 // and the same saved scenario as off-screen, the live loop runs and closes, and the recording is
-// written. Skipped when xvfb-run is not installed (it is not a build dependency).
+// written. Needs xvfb-run and xauth (setup.sh installs them): skipped without them, failed without
+// them in CI (MATRVO_CI=1, see frontend/x_server.hpp).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "frontend/x_server.hpp"
 #include "ui/session.hpp"
 
 namespace matrvo::ui {
@@ -17,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testx::slurp;
 
 int run(const std::string& cmd) {
     const int rc = std::system(cmd.c_str());
@@ -30,7 +26,7 @@ int run(const std::string& cmd) {
 }
 
 TEST(EditorWindow, ScriptInAnX11WindowMatchesOffScreen) {
-    if (run("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+    MATRVO_REQUIRE_PROGRAMS("xvfb-run", "xauth", "Xvfb");
     const fs::path dir = fs::path(MATRVO_TEST_TMP) / "window";
     fs::remove_all(dir);
     fs::create_directories(dir / "win");
@@ -46,7 +42,8 @@ TEST(EditorWindow, ScriptInAnX11WindowMatchesOffScreen) {
         {"type": "screenshot", "name": "added"},
         {"type": "save", "path": "saved.json"}]})";
     const std::string exe = MATRVO_SANDBOX_EXE;
-    const std::string common = " edit " + scn.string() + " --script " + script.string() + " --size 1024x640";
+    const std::string common =
+        " edit " + scn.string() + " --script " + script.string() + " --size 1024x640";
     const fs::path log = dir / "win.log";
     const int rc = run("SDL_VIDEODRIVER=x11 xvfb-run -a " + exe + common + " --out " +
                        (dir / "win").string() + " --live-frames 5 --record-session " +
