@@ -135,6 +135,8 @@ int soak(const SoakArgs& a) {
     if (!(a.dt > 0) || !std::isfinite(a.dt))
         throw InputError("", "--dt", "must be a finite number > 0");
 
+    if (a.scenario.empty() && a.scene != "lattice" && a.scene != "ring")
+        throw InputError("", "--scene", "unknown scene '" + a.scene + "' (expected lattice, ring)");
     matrvo::Method method =
         a.method.empty() ? matrvo::Method::matrvo : parse_method_option(a.method);
     std::unique_ptr<Subject> subject;
@@ -149,16 +151,11 @@ int soak(const SoakArgs& a) {
         subject = std::make_unique<WorldSubject>(sc, matrvo::WorldOptions{method, a.threads});
         label = sc.scenario.name + " (" + a.scenario + ")";
     } else {
-        std::vector<matrvo::AgentDef> defs;
         const matrvo::ShapeLibrary lib(std::string(MATRVO_ASSETS_DIR) + "/shapes");
         const auto shapes = matrvo::mixed_bench_shapes(lib);
-        if (a.scene == "lattice")
-            defs = matrvo::lattice_crossing(shapes, a.agents);
-        else if (a.scene == "ring")
-            defs = matrvo::antipodal_ring(shapes, a.agents);
-        else
-            throw InputError("", "--scene",
-                             "unknown scene '" + a.scene + "' (expected lattice, ring)");
+        const std::vector<matrvo::AgentDef> defs = a.scene == "ring"
+                                                       ? matrvo::antipodal_ring(shapes, a.agents)
+                                                       : matrvo::lattice_crossing(shapes, a.agents);
         matrvo::SimParams p;
         p.method = method;
         p.threads = a.threads;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -185,15 +187,22 @@ TEST_F(LiveEditor, AClickSelectsTheAgentUnderThePointerAndEmptySpaceSelectsNone)
     EXPECT_EQ(s[1].position, kB);
     ASSERT_NO_FATAL_FAILURE(quit());
 
-    // The recording of this real input replays off-screen to the same scenario.
+    // The recording of this real input replays off-screen to the same scenario. Its times are
+    // dropped (nothing plays, so only the order matters): replaying them would render every
+    // 1/30 s of the live run off-screen.
     const std::string window_saved = testx::slurp(scene_);
+    nlohmann::json rec = nlohmann::json::parse(testx::slurp(dir_ / "rec.json"));
+    ASSERT_TRUE(rec.contains("events"));
+    EXPECT_GE(rec["events"].size(), 12u);  // 3 x (move, press, release, key, Ctrl, S) at least
+    for (auto& e : rec["events"]) e.erase("t");
+    std::ofstream(dir_ / "untimed.json") << rec.dump();
     const fs::path replay = dir_ / "replay.json";
     std::ofstream(replay) << kScene;
-    const std::string cmd = std::string("SDL_VIDEODRIVER=dummy \"") + MATRVO_SANDBOX_EXE +
-                            "\" edit \"" + replay.string() + "\" --headless --script \"" +
-                            (dir_ / "rec.json").string() + "\" --out \"" + (dir_ / "out").string() +
-                            "\" --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) +
-                            " > \"" + (dir_ / "replay.log").string() + "\" 2>&1";
+    const std::string cmd =
+        std::string("SDL_VIDEODRIVER=dummy \"") + MATRVO_SANDBOX_EXE + "\" edit \"" +
+        replay.string() + "\" --headless --script \"" + (dir_ / "untimed.json").string() +
+        "\" --out \"" + (dir_ / "out").string() + "\" --size " + std::to_string(kWidth) + "x" +
+        std::to_string(kHeight) + " > \"" + (dir_ / "replay.log").string() + "\" 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << testx::slurp(dir_ / "replay.log");
     EXPECT_EQ(testx::slurp(replay), window_saved);
 }

@@ -163,6 +163,12 @@ XServer::~XServer() {
     }
 }
 
+std::string XServer::display() const {
+    std::string d(1, ':');  // appended, not ":" + ...: GCC 12 warns falsely (-Wrestrict) on that
+    d += std::to_string(display_);
+    return d;
+}
+
 ToolResult xdotool(const XServer& x, const std::string& args, std::chrono::seconds timeout) {
     const std::string cmd = "DISPLAY=" + x.display() + " timeout " +
                             std::to_string(timeout.count()) + " xdotool " + args + " 2>&1";

@@ -62,7 +62,7 @@ class XServer {
     XServer(const XServer&) = delete;
     XServer& operator=(const XServer&) = delete;
     bool ok() const { return display_ >= 0; }
-    std::string display() const { return ":" + std::to_string(display_); }
+    std::string display() const;  // ":N"
     const std::string& error() const { return error_; }
 
   private:

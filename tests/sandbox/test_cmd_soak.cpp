@@ -80,10 +80,11 @@ void expect_plausible_checkpoints(const nlohmann::json& j, std::vector<long> ste
         const long long rss = c["rss_bytes"].get<long long>();
         const long long peak = c["max_rss_bytes"].get<long long>();
         // A process holding the shape library and the simulation is more than 1 MB and far less
-        // than 4 GB; the peak is never below the current resident set nor below an earlier peak.
+        // than 4 GB; the peak is not below the current resident set (up to the kernel's
+        // per-thread batching of its counters, 64 pages a thread) nor below an earlier peak.
         EXPECT_GT(rss, 1'000'000);
         EXPECT_LT(rss, 4'000'000'000LL);
-        EXPECT_GE(peak, rss);
+        EXPECT_GE(peak, rss - 1'000'000);
         EXPECT_GE(peak, prev_peak);
         prev_peak = peak;
     }
