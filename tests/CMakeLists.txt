@@ -46,3 +46,17 @@ add_executable(diag_first_collision ${CMAKE_CURRENT_SOURCE_DIR}/diag/diag_first_
 target_link_libraries(diag_first_collision PRIVATE matrvo_engine matrvo_warnings)
 target_compile_definitions(diag_first_collision PRIVATE ${MATRVO_TEST_DEFS})
 set_target_properties(diag_first_collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The corpus of scenes nobody tuned for (label `corpus`; `ctest -L corpus`): generation, loading,
+# and a fast subset that matrvo and matrvo-pre must complete without an exact collision.
+file(GLOB corpus_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)
+if(corpus_srcs)
+  add_executable(test_corpus ${corpus_srcs})
+  target_link_libraries(test_corpus PRIVATE matrvo_engine nlohmann_json::nlohmann_json GTest::gtest_main
+                        matrvo_warnings)
+  target_include_directories(test_corpus PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_corpus PRIVATE ${MATRVO_TEST_DEFS} "MATRVO_TEST_TMP=matrvo_test_tmp()"
+                             MATRVO_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(test_corpus PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.hpp)
+  gtest_discover_tests(test_corpus DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS corpus)
+endif()

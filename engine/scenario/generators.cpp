@@ -3,23 +3,12 @@
 #include <cmath>
 
 #include "geometry/input_error.hpp"
+#include "scenario/split_mix.hpp"
 
 namespace matrvo {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// SplitMix64: tiny, fast and fully specified, so generated scenarios are the same everywhere.
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
 
 ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k, const Vec2& p,
                          const Vec2& goal) {

@@ -90,6 +90,8 @@ AuditResult run_audit(const LoadedScenario& scenario, Method method, int steps, 
     r.exact_collision_ticks = world.stats().exact_collision_ticks;
     r.exact_collision_pairs = world.stats().exact_collision_pairs.size();
     r.obstacle_collision_ticks = world.stats().obstacle_collision_ticks;
+    r.liveness = world.liveness().summary();
+    r.liveness_params = world.liveness().params();
     return r;
 }
 

@@ -144,6 +144,14 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
             a.planner = &it->second;
         }
     }
+    std::vector<LivenessAgentSpec> specs;
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+        const ScenarioAgent& a = sc.agents[i];
+        specs.push_back({a.goal, a.params.goal_radius,
+                         free_flow_route_length(agents_[i].planner, a.position, a.via, a.goal),
+                         a.params.pref_speed});
+    }
+    live_ = LivenessTracker(std::move(specs), scenario_.time_step);
     placed_.resize(agents_.size());
     centres_.resize(agents_.size());
     stats_.arrival_time.assign(agents_.size(), -1.0);
@@ -262,6 +270,7 @@ void World::count_contacts() {
 }
 
 void World::update_arrivals() {
+    live_.observe(centres_);  // centres_ are the body origins, the points at_goal() measures
     bool all = true;
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         if (stats_.arrival_time[i] < 0.0 && at_goal(i)) stats_.arrival_time[i] = time();

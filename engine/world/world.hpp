@@ -18,6 +18,7 @@
 #include "steer/simulation.hpp"
 #include "world/broad_phase.hpp"
 #include "world/exact_contact.hpp"
+#include "world/liveness.hpp"
 #include "world/route_planner.hpp"
 
 namespace matrvo {
@@ -55,6 +56,8 @@ public:
     double time() const;
     int tick() const { return stats_.ticks; }
     const RunStats& stats() const { return stats_; }
+    // Arrivals, time away, path lengths, stalls and push-offs (docs/liveness.md), fed every tick.
+    const LivenessTracker& liveness() const { return live_; }
 
     std::size_t agent_count() const { return agents_.size(); }
     Pose pose(std::size_t i) const;
@@ -116,6 +119,7 @@ private:
     BroadPhase broad_;
     std::vector<std::pair<int, int>> near_, colliding_;
     RunStats stats_;
+    LivenessTracker live_;
     std::uint64_t hash_ = 0xcbf29ce484222325ull;
 };
 

@@ -1,11 +1,13 @@
 // sandbox audit SCENARIO.json [--methods orca,ervo,matrvo] [--steps N] [--threads T] [--json]
 // The physics-validated false-positive audit (docs/audit.md).
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/liveness_report.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
@@ -85,7 +87,8 @@ int audit(const AuditArgs& a) {
                             {"reached_goal", r.reached_goal},
                             {"exact_collision_pairs", r.exact_collision_pairs},
                             {"exact_collision_ticks", r.exact_collision_ticks},
-                            {"obstacle_collision_ticks", r.obstacle_collision_ticks}});
+                            {"obstacle_collision_ticks", r.obstacle_collision_ticks},
+                            {"liveness", matrvo::cli::liveness_json(r.liveness)}});
         std::cout << nlohmann::json{{"scenario", sc.scenario.name},
                                     {"rows", rows},
                                     {"exact_collisions", exact},
@@ -114,6 +117,22 @@ int audit(const AuditArgs& a) {
         std::printf("%-7s %6zu/%-3zu %12zu %12zu %14zu\n",
                     std::string(matrvo::method_name(r.method)).c_str(), r.reached_goal, r.agents,
                     r.exact_collision_pairs, r.exact_collision_ticks, r.obstacle_collision_ticks);
+    const auto ratio = [](double v) { return v >= 0.0 ? v : std::nan(""); };
+    std::printf("\n%-7s %8s %10s %8s %8s %10s %10s\n", "method", "arrived", "completion", "stalled",
+                "pushed", "med delay", "max delay");
+    for (const auto& r : results) {
+        const matrvo::LivenessSummary& l = r.liveness;
+        std::printf("%-7s %4zu/%-3zu %9.1fs %8zu %8zu %10.2f %10.2f\n",
+                    std::string(matrvo::method_name(r.method)).c_str(), l.arrived, l.agents,
+                    l.complete ? l.completion_time : std::nan(""), l.stalled, l.pushed_off,
+                    ratio(l.median_delay_ratio), ratio(l.max_delay_ratio));
+    }
+    if (!results.empty())
+        std::printf("(liveness, docs/liveness.md: stalled = not at goal and moved < %g m in the last "
+                    "%g s; pushed = away > %g s after arriving)\n",
+                    results.front().liveness_params.stall_distance,
+                    results.front().liveness_params.stall_window,
+                    results.front().liveness_params.stall_window);
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/liveness_report.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
@@ -89,7 +90,9 @@ int run(const RunArgs& a) {
                          {"mean_step_ms", mean_ms},
                          {"max_step_ms", st.max_step_ms},
                          {"table_memory_bytes", world.simulation().table_memory_bytes()},
-                         {"trajectory_hash", world.trajectory_hash()}};
+                         {"trajectory_hash", world.trajectory_hash()},
+                         {"liveness", matrvo::cli::liveness_json(world.liveness().summary())},
+                         {"liveness_agents", matrvo::cli::liveness_agents_json(world.liveness())}};
         std::cout << j.dump(2) << "\n";
     } else {
         std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"
@@ -111,6 +114,8 @@ int run(const RunArgs& a) {
                   << " fixture-pair-ticks (gap < 2 cm; not collisions)\n"
                   << "step time:         mean " << mean_ms << " ms, max " << st.max_step_ms
                   << " ms\n";
+        matrvo::cli::print_liveness(std::cout, world.liveness().summary(),
+                                    world.liveness().params());
         if (const std::size_t bytes = world.simulation().table_memory_bytes())
             std::cout << "tables:            " << static_cast<double>(bytes) / 1e6
                       << " MB (ERVO sums / matrvo-pre Minkowski sums)\n";

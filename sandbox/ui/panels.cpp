@@ -197,6 +197,16 @@ void Editor::panel_run() {
     ImGui::Text("exact contacts now: %d", st.exact_contacts_now);
     ImGui::Text("exact collisions: %d pairs, %ld pair-ticks", st.exact_collision_pairs,
                 st.exact_collision_ticks);
+    if (const World* w = runner_.world()) {  // liveness, docs/liveness.md
+        const LivenessSummary lv = w->liveness().summary();
+        ImGui::Text("arrived: %zu / %zu   stalled: %zu   pushed off: %zu", lv.arrived, lv.agents,
+                    lv.stalled, lv.pushed_off);
+        if (lv.median_delay_ratio >= 0.0)
+            ImGui::Text("delay ratio: median %.2f, max %.2f", lv.median_delay_ratio,
+                        lv.max_delay_ratio);
+        else
+            ImGui::TextUnformatted("delay ratio: -");
+    }
     ImGui::Checkbox("audit every tick", &runner_.audit_enabled);
     if (ImGui::BeginTable("fp", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
         ImGui::TableSetupColumn("repr.");
