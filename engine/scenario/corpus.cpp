@@ -80,14 +80,14 @@ Polygon crescent() {
 std::string shape_json(const CShape& s, const std::string& description) {
     nlohmann::json v = nlohmann::json::array();
     for (const Vec2& p : s.outline) v.push_back({p.x(), p.y()});
-    return nlohmann::json{{"name", s.name}, {"description", description}, {"mass", s.mass},
-                          {"vertices", v}}
+    return nlohmann::json{
+               {"name", s.name}, {"description", description}, {"mass", s.mass}, {"vertices", v}}
                .dump(2) +
            "\n";
 }
 
 class Builder {
-public:
+  public:
     Builder(fs::path dir, const CorpusOptions& o) : dir_(std::move(dir)), opt_(o), rng_{o.seed} {
         fs::create_directories(dir_ / "shapes");
         std::vector<fs::path> files;
@@ -131,7 +131,8 @@ public:
             nm.fill('0');
             nm << i;
             index_ = i;
-            policy_ = kPolicies[static_cast<std::size_t>((static_cast<std::uint64_t>(i) + opt_.seed) % 3)];
+            policy_ = kPolicies[static_cast<std::size_t>(
+                (static_cast<std::uint64_t>(i) + opt_.seed) % 3)];
             build(recipe, nm.str());
         }
         nlohmann::json scenes = nlohmann::json::array();
@@ -141,14 +142,13 @@ public:
                               {"heading_policy", e.heading_policy},
                               {"agents", e.agents},
                               {"spacing", e.spacing}});
-        write_file_atomically(dir_ / "corpus.json",
-                              nlohmann::json{{"seed", opt_.seed}, {"count", n}, {"scenes", scenes}}
-                                      .dump(2) +
-                                  "\n");
+        write_file_atomically(
+            dir_ / "corpus.json",
+            nlohmann::json{{"seed", opt_.seed}, {"count", n}, {"scenes", scenes}}.dump(2) + "\n");
         return entries_;
     }
 
-private:
+  private:
     const CShape& shape(const std::string& name) const { return shapes_.at(name); }
 
     void add(CShape s) {
@@ -250,7 +250,9 @@ private:
         }
         double m = 1e300;
         for (int k = 0; k < g.count; ++k)
-            m = std::min(m, (c[static_cast<std::size_t>(k)] - c[static_cast<std::size_t>((k + 1) % g.count)]).norm());
+            m = std::min(
+                m, (c[static_cast<std::size_t>(k)] - c[static_cast<std::size_t>((k + 1) % g.count)])
+                       .norm());
         return m / widest(g.shapes);
     }
 
@@ -268,7 +270,8 @@ private:
     double box_side(const std::vector<std::string>& shapes, int count) const {
         double r = 0.0;
         for (const std::string& n : shapes) r = std::max(r, shape(n).reach());
-        return std::max(2.0 * r + 0.5, std::sqrt(static_cast<double>(count)) * (2.0 * r + 0.1) * 1.7);
+        return std::max(2.0 * r + 0.5,
+                        std::sqrt(static_cast<double>(count)) * (2.0 * r + 0.1) * 1.7);
     }
     double max_reach(const std::vector<std::string>& shapes) const {
         double r = 0.0;
@@ -289,7 +292,8 @@ private:
             s.name = stem + "_" + family;
             try {
                 LoadedScenario l = prepare_scenario(s, path);
-                const bool is_ring = !s.generators.empty() && s.generators[0].kind == GeneratorKind::ring;
+                const bool is_ring =
+                    !s.generators.empty() && s.generators[0].kind == GeneratorKind::ring;
                 const double spacing = is_ring ? ring_spacing(s.generators[0]) : 0.0;
                 if (mixed_speeds) s = with_mixed_speeds(s, l);
                 finish(s, l);
@@ -297,7 +301,8 @@ private:
                 CorpusEntry e;
                 e.file = file;
                 e.family = family;
-                e.heading_policy = std::string(heading_policy_name(s.agent_defaults.heading_policy));
+                e.heading_policy =
+                    std::string(heading_policy_name(s.agent_defaults.heading_policy));
                 e.agents = l.agents.size();
                 e.spacing = spacing;
                 entries_.push_back(e);
@@ -316,7 +321,8 @@ private:
         const int shift = rng_.below(4);
         for (std::size_t k = 0; k < s.agents.size(); ++k) {
             AgentParams& p = s.agents[k].params;
-            p.max_speed = s.agent_defaults.max_speed * factors[(k + static_cast<std::size_t>(shift)) % 4];
+            p.max_speed =
+                s.agent_defaults.max_speed * factors[(k + static_cast<std::size_t>(shift)) % 4];
             p.pref_speed = 0.8 * p.max_speed;
         }
         return s;
@@ -358,11 +364,21 @@ private:
         } else if (recipe < 27) {  // outlines whose origin is far from their centre
             std::vector<std::string> shapes;
             switch (recipe - 21) {
-                case 0: shapes = {"rect_corner"}; break;
-                case 1: shapes = {"van_rear"}; break;
-                case 2: shapes = {"truck_front", "sedan"}; break;
-                case 3: shapes = {"crescent_robot", "rect_corner", "car_open_doors"}; break;
-                default: shapes = {offset_shape(pick(shipped_)), pick(shipped_)}; break;
+                case 0:
+                    shapes = {"rect_corner"};
+                    break;
+                case 1:
+                    shapes = {"van_rear"};
+                    break;
+                case 2:
+                    shapes = {"truck_front", "sedan"};
+                    break;
+                case 3:
+                    shapes = {"crescent_robot", "rect_corner", "car_open_doors"};
+                    break;
+                default:
+                    shapes = {offset_shape(pick(shipped_)), pick(shipped_)};
+                    break;
             }
             const int count = 8 + rng_.below(13);
             Scenario s0 = base("", shapes);
@@ -374,10 +390,18 @@ private:
         } else if (recipe < 31) {  // very long bodies
             std::vector<std::string> shapes;
             switch (recipe - 27) {
-                case 0: shapes = {"truck_trailer"}; break;
-                case 1: shapes = {"artic_bus"}; break;
-                case 2: shapes = {"truck_trailer", "artic_bus", "bus"}; break;
-                default: shapes = {"hull_stern", "sedan", "van", "car_open_doors"}; break;
+                case 0:
+                    shapes = {"truck_trailer"};
+                    break;
+                case 1:
+                    shapes = {"artic_bus"};
+                    break;
+                case 2:
+                    shapes = {"truck_trailer", "artic_bus", "bus"};
+                    break;
+                default:
+                    shapes = {"hull_stern", "sedan", "van", "car_open_doors"};
+                    break;
             }
             const int count = recipe == 30 ? 8 : 6 + rng_.below(9);
             Scenario s0 = base("", shapes);
@@ -391,11 +415,14 @@ private:
                 const auto shapes = pick_some(shipped_, 2 + rng_.below(3));
                 const int count = 12 + rng_.below(9);
                 Scenario s0 = base("", shapes);
-                emit(stem, "mixed_speeds", [&](double scale) {
-                    Scenario s = s0;
-                    s.generators = {ring(shapes, count, spacing * scale)};
-                    return s;
-                }, true);
+                emit(
+                    stem, "mixed_speeds",
+                    [&](double scale) {
+                        Scenario s = s0;
+                        s.generators = {ring(shapes, count, spacing * scale)};
+                        return s;
+                    },
+                    true);
             } else {
                 groups(stem, "mixed_speeds", recipe == 33 ? 2 : 4, true);
             }
@@ -414,20 +441,23 @@ private:
         const int per = n == 2 ? 4 + rng_.below(7) : 3 + rng_.below(5);
         const double gap_factor = rng_.uniform(0.5, 1.5);
         Scenario s0 = base("", shapes);
-        emit(stem, family, [&](double scale) {
-            Scenario s = s0;
-            const double side = box_side(shapes, per) * scale;
-            const double gap = side * gap_factor + 2.0 * max_reach(shapes);
-            const double h = 0.5 * gap;
-            // Box k starts on side k and ends on the opposite side.
-            const Vec2 mins[] = {Vec2(-h - side, -0.5 * side), Vec2(h, -0.5 * side),
-                                 Vec2(-0.5 * side, -h - side), Vec2(-0.5 * side, h)};
-            for (int k = 0; k < n; ++k) {
-                const int opp = k ^ 1;
-                s.generators.push_back(box(shapes, per, mins[k], side, mins[opp]));
-            }
-            return s;
-        }, mixed);
+        emit(
+            stem, family,
+            [&](double scale) {
+                Scenario s = s0;
+                const double side = box_side(shapes, per) * scale;
+                const double gap = side * gap_factor + 2.0 * max_reach(shapes);
+                const double h = 0.5 * gap;
+                // Box k starts on side k and ends on the opposite side.
+                const Vec2 mins[] = {Vec2(-h - side, -0.5 * side), Vec2(h, -0.5 * side),
+                                     Vec2(-0.5 * side, -h - side), Vec2(-0.5 * side, h)};
+                for (int k = 0; k < n; ++k) {
+                    const int opp = k ^ 1;
+                    s.generators.push_back(box(shapes, per, mins[k], side, mins[opp]));
+                }
+                return s;
+            },
+            mixed);
     }
 
     // A grid of square pillars between groups that cross it (two perpendicular, or four).
@@ -444,9 +474,11 @@ private:
             const double field = 0.5 * (m - 1) * pitch + 0.5 * size;
             for (int i = 0; i < m; ++i)
                 for (int j = 0; j < m; ++j) {
-                    const Vec2 c(-0.5 * (m - 1) * pitch + i * pitch, -0.5 * (m - 1) * pitch + j * pitch);
-                    s.obstacles.push_back(Obstacle{rectangle(c.x() - 0.5 * size, c.y() - 0.5 * size,
-                                                             c.x() + 0.5 * size, c.y() + 0.5 * size)});
+                    const Vec2 c(-0.5 * (m - 1) * pitch + i * pitch,
+                                 -0.5 * (m - 1) * pitch + j * pitch);
+                    s.obstacles.push_back(
+                        Obstacle{rectangle(c.x() - 0.5 * size, c.y() - 0.5 * size,
+                                           c.x() + 0.5 * size, c.y() + 0.5 * size)});
                 }
             const double side = box_side(shapes, per) * scale;
             const double h = field + max_reach(shapes) + 1.0;
@@ -456,7 +488,8 @@ private:
                 s.generators.push_back(box(shapes, per, mins[0], side, mins[1]));
                 s.generators.push_back(box(shapes, per, mins[2], side, mins[3]));
             } else {
-                for (int k = 0; k < 4; ++k) s.generators.push_back(box(shapes, per, mins[k], side, mins[k ^ 1]));
+                for (int k = 0; k < 4; ++k)
+                    s.generators.push_back(box(shapes, per, mins[k], side, mins[k ^ 1]));
             }
             return s;
         });
@@ -475,10 +508,12 @@ private:
 }  // namespace
 
 std::vector<std::string> corpus_families() {
-    return {"ring", "ring_mix", "ring_offset", "ring_long", "mixed_speeds", "swap2", "swap4", "pillars"};
+    return {"ring",         "ring_mix", "ring_offset", "ring_long",
+            "mixed_speeds", "swap2",    "swap4",       "pillars"};
 }
 
-std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir, const CorpusOptions& options) {
+std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir,
+                                      const CorpusOptions& options) {
     if (options.count < 1) throw InputError("", "--count", "must be >= 1");
     std::error_code ec;
     fs::create_directories(dir / "shapes", ec);

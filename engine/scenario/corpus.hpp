@@ -19,16 +19,18 @@ namespace matrvo {
 
 struct CorpusOptions {
     std::uint64_t seed = 1;
-    int count = 50;                       // scenes; the recipes repeat with new draws past 50
-    std::filesystem::path shipped_shapes; // the shipped outlines (assets/shapes)
+    int count = 50;                        // scenes; the recipes repeat with new draws past 50
+    std::filesystem::path shipped_shapes;  // the shipped outlines (assets/shapes)
 };
 
 struct CorpusEntry {
-    std::string file;    // relative to the corpus directory
-    std::string family;  // ring, ring_mix, ring_offset, ring_long, mixed_speeds, swap2, swap4, pillars
+    std::string file;  // relative to the corpus directory
+    std::string
+        family;  // ring, ring_mix, ring_offset, ring_long, mixed_speeds, swap2, swap4, pillars
     std::string heading_policy;
     std::size_t agents = 0;
-    double spacing = 0.0;  // rings: neighbouring origins' chord / widest body (disc diameter); else 0
+    double spacing =
+        0.0;  // rings: neighbouring origins' chord / widest body (disc diameter); else 0
 };
 
 // The recipe families, in the order of the fixed list.
@@ -36,7 +38,8 @@ std::vector<std::string> corpus_families();
 
 // Writes the corpus into `dir` (created if missing; files written atomically) and returns the
 // index it also writes to dir/corpus.json. Throws InputError on an unwritable directory.
-std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir, const CorpusOptions& options);
+std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir,
+                                      const CorpusOptions& options);
 
 // Reads dir/corpus.json back (InputError naming the file when malformed).
 std::vector<CorpusEntry> read_corpus_index(const std::filesystem::path& dir);

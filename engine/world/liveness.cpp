@@ -122,10 +122,12 @@ double free_flow_route_length(const RoutePlanner* planner, const Vec2& start,
 double median_of(std::vector<double>& values) {
     if (values.empty()) return -1.0;
     const std::size_t n = values.size(), mid = n / 2;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid),
+                     values.end());
     const double upper = values[mid];
     if (n % 2 == 1) return upper;
-    const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+    const double lower =
+        *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
     return 0.5 * (lower + upper);
 }
 

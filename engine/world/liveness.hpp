@@ -39,39 +39,39 @@ struct LivenessAgentSpec {
 
 // Per agent, at the current sample.
 struct AgentLiveness {
-    double arrival_time = -1.0;      // s, first sample inside the goal radius; < 0: never
-    bool at_goal = false;            // inside the goal radius at the last sample
-    double time_away = 0.0;          // s, outside the goal radius after the first arrival
-    double longest_away = 0.0;       // s, the longest such stretch (the current one included)
-    double path_length = 0.0;        // m, travelled by the origin over the whole run
-    double path_to_arrival = -1.0;   // m, travelled up to the first arrival; < 0: not arrived
-    double free_flow_time = -1.0;    // s, route_length / pref_speed; < 0: no route or no goal
-    double delay_ratio = -1.0;       // arrival_time / free_flow_time; < 0: undefined
-    double path_ratio = -1.0;        // path_to_arrival / route_length; < 0: undefined
-    bool stalled = false;            // see LivenessParams
-    bool pushed_off = false;         // see LivenessParams
+    double arrival_time = -1.0;     // s, first sample inside the goal radius; < 0: never
+    bool at_goal = false;           // inside the goal radius at the last sample
+    double time_away = 0.0;         // s, outside the goal radius after the first arrival
+    double longest_away = 0.0;      // s, the longest such stretch (the current one included)
+    double path_length = 0.0;       // m, travelled by the origin over the whole run
+    double path_to_arrival = -1.0;  // m, travelled up to the first arrival; < 0: not arrived
+    double free_flow_time = -1.0;   // s, route_length / pref_speed; < 0: no route or no goal
+    double delay_ratio = -1.0;      // arrival_time / free_flow_time; < 0: undefined
+    double path_ratio = -1.0;       // path_to_arrival / route_length; < 0: undefined
+    bool stalled = false;           // see LivenessParams
+    bool pushed_off = false;        // see LivenessParams
 };
 
 // Per run, at the current sample. Medians of an even count are the mean of the middle two;
 // ratios are over the agents for which they are defined (zero of them: median and max are -1).
 struct LivenessSummary {
     std::size_t agents = 0;
-    std::size_t arrived = 0;          // reached the goal radius at least once
-    bool complete = false;            // every agent arrived
-    double completion_time = -1.0;    // s, the last first arrival when complete; < 0 otherwise
-    std::size_t at_goal = 0;          // inside the goal radius at the last sample
+    std::size_t arrived = 0;        // reached the goal radius at least once
+    bool complete = false;          // every agent arrived
+    double completion_time = -1.0;  // s, the last first arrival when complete; < 0 otherwise
+    std::size_t at_goal = 0;        // inside the goal radius at the last sample
     std::size_t stalled = 0;
     std::size_t pushed_off = 0;
-    std::size_t away_at_end = 0;      // arrived, but outside the goal radius at the last sample
+    std::size_t away_at_end = 0;  // arrived, but outside the goal radius at the last sample
     double median_delay_ratio = -1.0;
     double max_delay_ratio = -1.0;
     double median_path_ratio = -1.0;
     double max_path_ratio = -1.0;
-    double time = 0.0;                // s, time of the last sample
+    double time = 0.0;  // s, time of the last sample
 };
 
 class LivenessTracker {
-public:
+  public:
     LivenessTracker() = default;
     LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt, LivenessParams params = {});
 
@@ -85,7 +85,7 @@ public:
     AgentLiveness agent(std::size_t i) const;
     LivenessSummary summary() const;
 
-private:
+  private:
     struct State {
         double arrival_time = -1.0;
         bool inside = false;
@@ -100,7 +100,8 @@ private:
     double dt_ = 0.1;
     LivenessParams params_;
     long window_ticks_ = 0;
-    // The last window_ticks_ + 1 positions of every agent, a ring per agent (history_[i * len + k]).
+    // The last window_ticks_ + 1 positions of every agent, a ring per agent (history_[i * len +
+    // k]).
     std::vector<Vec2> history_;
     int samples_ = 0;
 };

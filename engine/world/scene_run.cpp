@@ -24,7 +24,8 @@ SceneOutcome run_scene(const LoadedScenario& scenario, Method method, int thread
     o.exact_collision_pairs = world.stats().exact_collision_pairs.size();
     o.exact_collision_ticks = world.stats().exact_collision_ticks;
     o.obstacle_collision_ticks = world.stats().obstacle_collision_ticks;
-    o.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    o.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return o;
 }
 

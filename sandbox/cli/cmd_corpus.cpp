@@ -55,8 +55,9 @@ std::vector<matrvo::Method> parse_methods(const std::string& list) {
     while (std::getline(ss, name, ',')) {
         const auto m = matrvo::parse_method(name);
         if (!m)
-            throw matrvo::InputError("", "--methods", "unknown method '" + name + "' (expected " +
-                                                          matrvo::method_names() + ")");
+            throw matrvo::InputError(
+                "", "--methods",
+                "unknown method '" + name + "' (expected " + matrvo::method_names() + ")");
         out.push_back(*m);
     }
     if (out.empty()) throw matrvo::InputError("", "--methods", "empty list");
@@ -124,37 +125,41 @@ int report(const ReportArgs& a) {
         nlohmann::json rows = nlohmann::json::array(), sum = nlohmann::json::array();
         for (std::size_t j = 0; j < n; ++j) {
             const auto& o = out[j];
-            rows.push_back({{"file", entries[j / methods.size()].file},
-                            {"family", entries[j / methods.size()].family},
-                            {"method", std::string(matrvo::method_name(methods[j % methods.size()]))},
-                            {"steps", o.steps},
-                            {"exact_collision_pairs", o.exact_collision_pairs},
-                            {"exact_collision_ticks", o.exact_collision_ticks},
-                            {"obstacle_collision_ticks", o.obstacle_collision_ticks},
-                            {"liveness", matrvo::cli::liveness_json(o.liveness)}});
+            rows.push_back(
+                {{"file", entries[j / methods.size()].file},
+                 {"family", entries[j / methods.size()].family},
+                 {"method", std::string(matrvo::method_name(methods[j % methods.size()]))},
+                 {"steps", o.steps},
+                 {"exact_collision_pairs", o.exact_collision_pairs},
+                 {"exact_collision_ticks", o.exact_collision_ticks},
+                 {"obstacle_collision_ticks", o.obstacle_collision_ticks},
+                 {"liveness", matrvo::cli::liveness_json(o.liveness)}});
         }
         for (std::size_t m = 0; m < methods.size(); ++m) {
             Totals& t = tot[m];
             const double med = matrvo::median_of(t.delays);
-            sum.push_back({{"method", std::string(matrvo::method_name(methods[m]))},
-                           {"scenes", t.scenes},
-                           {"complete", t.complete},
-                           {"completion_rate", t.scenes ? double(t.complete) / double(t.scenes) : 0.0},
-                           {"agents", t.agents},
-                           {"arrived", t.arrived},
-                           {"at_goal", t.at_goal},
-                           {"collision_scenes", t.collision_scenes},
-                           {"exact_collision_pairs", t.collision_pairs},
-                           {"exact_collision_ticks", t.collision_ticks},
-                           {"obstacle_collision_ticks", t.obstacle_ticks},
-                           {"stalled", t.stalled},
-                           {"pushed_off", t.pushed_off},
-                           {"away_at_end", t.away_at_end},
-                           {"median_delay_ratio", med >= 0 ? nlohmann::json(med) : nlohmann::json(nullptr)},
-                           {"max_delay_ratio", t.delays.empty() ? nlohmann::json(nullptr)
-                                                                 : nlohmann::json(matrvo::max_of(t.delays))}});
+            sum.push_back(
+                {{"method", std::string(matrvo::method_name(methods[m]))},
+                 {"scenes", t.scenes},
+                 {"complete", t.complete},
+                 {"completion_rate", t.scenes ? double(t.complete) / double(t.scenes) : 0.0},
+                 {"agents", t.agents},
+                 {"arrived", t.arrived},
+                 {"at_goal", t.at_goal},
+                 {"collision_scenes", t.collision_scenes},
+                 {"exact_collision_pairs", t.collision_pairs},
+                 {"exact_collision_ticks", t.collision_ticks},
+                 {"obstacle_collision_ticks", t.obstacle_ticks},
+                 {"stalled", t.stalled},
+                 {"pushed_off", t.pushed_off},
+                 {"away_at_end", t.away_at_end},
+                 {"median_delay_ratio", med >= 0 ? nlohmann::json(med) : nlohmann::json(nullptr)},
+                 {"max_delay_ratio", t.delays.empty() ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(matrvo::max_of(t.delays))}});
         }
-        std::cout << nlohmann::json{{"corpus", a.dir}, {"wall_s", wall_s}, {"summary", sum},
+        std::cout << nlohmann::json{{"corpus", a.dir},
+                                    {"wall_s", wall_s},
+                                    {"summary", sum},
                                     {"runs", rows}}
                          .dump(2)
                   << "\n";
@@ -170,8 +175,9 @@ int report(const ReportArgs& a) {
         for (std::size_t m = 0; m < methods.size(); ++m) {
             const auto& o = out[s * methods.size() + m];
             char cell[64];
-            std::snprintf(cell, sizeof cell, "%zu/%zu%s c%zu", o.liveness.arrived, o.liveness.agents,
-                          o.liveness.complete ? "" : "!", o.exact_collision_ticks);
+            std::snprintf(cell, sizeof cell, "%zu/%zu%s c%zu", o.liveness.arrived,
+                          o.liveness.agents, o.liveness.complete ? "" : "!",
+                          o.exact_collision_ticks);
             std::printf(" %16s", cell);
         }
         std::printf("\n");
@@ -184,7 +190,8 @@ int report(const ReportArgs& a) {
         const double med = matrvo::median_of(t.delays), mx = matrvo::max_of(t.delays);
         char comp[32], arr[32], cs[32];
         std::snprintf(comp, sizeof comp, "%zu/%zu", t.complete, t.scenes);
-        std::snprintf(arr, sizeof arr, "%.1f%%", t.agents ? 100.0 * double(t.arrived) / double(t.agents) : 0.0);
+        std::snprintf(arr, sizeof arr, "%.1f%%",
+                      t.agents ? 100.0 * double(t.arrived) / double(t.agents) : 0.0);
         std::snprintf(cs, sizeof cs, "%zu/%zu", t.collision_scenes, t.scenes);
         std::printf("%-10s %9s %9s %15s %9zu %9zu %9zu %9.2f %9.2f\n",
                     std::string(matrvo::method_name(methods[m])).c_str(), comp, arr, cs,
@@ -203,10 +210,11 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--count", args->count, "Number of scenes (default 50)");
     sub->callback([args] { matrvo::cli::exit_code() = corpus(*args); });
 
-    auto* rep = app.add_subcommand("corpus-report",
-                                   "Run every scene of a corpus with every method: liveness and collisions");
+    auto* rep = app.add_subcommand(
+        "corpus-report", "Run every scene of a corpus with every method: liveness and collisions");
     auto rargs = std::make_shared<ReportArgs>();
-    rep->add_option("dir", rargs->dir, "Corpus directory (written by `sandbox corpus`)")->required();
+    rep->add_option("dir", rargs->dir, "Corpus directory (written by `sandbox corpus`)")
+        ->required();
     rep->add_option("--methods", rargs->methods, "Comma-separated methods");
     rep->add_option("--jobs", rargs->jobs, "Runs in parallel (each single-threaded)");
     rep->add_flag("--json", rargs->json, "Print one JSON document");

@@ -6,7 +6,9 @@
 namespace matrvo::cli {
 namespace {
 
-nlohmann::json or_null(double v) { return v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json or_null(double v) {
+    return v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 std::string fixed(double v, const char* unit = "") {
     if (v < 0.0) return "-";
@@ -53,7 +55,8 @@ nlohmann::json liveness_agents_json(const LivenessTracker& t) {
 
 void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessParams& p) {
     out << "arrived:           " << s.arrived << "/" << s.agents
-        << (s.complete ? " (complete at " + fixed(s.completion_time, " s") + ")" : std::string(" (not complete)"))
+        << (s.complete ? " (complete at " + fixed(s.completion_time, " s") + ")"
+                       : std::string(" (not complete)"))
         << "\n"
         << "stalled:           " << s.stalled << " (not at goal, moved < " << p.stall_distance
         << " m in the last " << p.stall_window << " s)\n"

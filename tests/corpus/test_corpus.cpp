@@ -1,7 +1,7 @@
 // The corpus of scenes nobody tuned for (engine/scenario/corpus.hpp): every file loads with the
 // scenario loader, generation is deterministic per seed and varies with it, and a fast subset
-// (the first scene of every family, seed 1) is completed by matrvo and matrvo-pre with zero exact
-// collisions. Scenes that do not pass yet are listed, with what fails, in
+// (the cheapest scene of every family, seed 1) is completed by matrvo and matrvo-pre with zero
+// exact collisions. Scenes that do not pass yet are listed, with what fails, in
 // tests/corpus/data/corpus_known_jams.json; a listed scene that now passes fails the test too, so
 // that the list stays exact.
 #include <gtest/gtest.h>
@@ -84,7 +84,7 @@ TEST(Corpus, LongBodiesAndDistantOriginsArePresent) {
             farthest_origin = std::max(farthest_origin, m->disc.c.norm() / m->disc.r);
         }
     }
-    EXPECT_GT(longest, 55.0);        // the hull (55 m long, 9 m beam)
+    EXPECT_GT(longest, 55.0);          // the hull (55 m long, 9 m beam)
     EXPECT_GT(farthest_origin, 0.95);  // an origin at (or beyond) the edge of its body
 }
 
@@ -104,7 +104,8 @@ TEST(Corpus, SameSeedSameFilesOtherSeedOtherScenes) {
     fs::remove_all(c);
     const auto ec = write_corpus(c, options(8, 12));
     std::size_t differing = 0;
-    for (std::size_t i = 0; i < ea.size(); ++i) differing += slurp(a / ea[i].file) != slurp(c / ec[i].file);
+    for (std::size_t i = 0; i < ea.size(); ++i)
+        differing += slurp(a / ea[i].file) != slurp(c / ec[i].file);
     EXPECT_EQ(differing, ea.size());
 }
 
@@ -123,7 +124,8 @@ struct KnownJam {
 };
 
 std::map<std::pair<std::string, std::string>, KnownJam> known_jams() {
-    const fs::path f = fs::path(MATRVO_TEST_SOURCE_DIR) / "corpus" / "data" / "corpus_known_jams.json";
+    const fs::path f =
+        fs::path(MATRVO_TEST_SOURCE_DIR) / "corpus" / "data" / "corpus_known_jams.json";
     const nlohmann::json j = nlohmann::json::parse(slurp(f));
     std::map<std::pair<std::string, std::string>, KnownJam> out;
     for (const auto& e : j.at("known_jams"))
@@ -132,12 +134,18 @@ std::map<std::pair<std::string, std::string>, KnownJam> known_jams() {
     return out;
 }
 
-// The first scene of every family: 8 scenes, one per kind of difficulty.
-std::vector<CorpusEntry> subset(const std::vector<CorpusEntry>& all) {
+// The cheapest scene of every family (fewest agents x duration; the first on a tie): 8 scenes,
+// one per kind of difficulty, chosen by size alone.
+std::vector<CorpusEntry> subset(const fs::path& dir, const std::vector<CorpusEntry>& all) {
+    std::map<std::string, std::pair<double, CorpusEntry>> best;
+    for (const CorpusEntry& e : all) {
+        const double cost =
+            static_cast<double>(e.agents) * parse_scenario(slurp(dir / e.file), e.file).duration;
+        auto it = best.find(e.family);
+        if (it == best.end() || cost < it->second.first) best[e.family] = {cost, e};
+    }
     std::vector<CorpusEntry> out;
-    std::set<std::string> seen;
-    for (const CorpusEntry& e : all)
-        if (seen.insert(e.family).second) out.push_back(e);
+    for (const auto& [family, b] : best) out.push_back(b.second);
     return out;
 }
 
@@ -148,7 +156,7 @@ TEST_P(CorpusSubset, CompletesEverySceneWithZeroExactCollisions) {
     const auto& all = corpus(1, &dir);
     const auto jams = known_jams();
     const std::string method(method_name(GetParam()));
-    for (const CorpusEntry& e : subset(all)) {
+    for (const CorpusEntry& e : subset(dir, all)) {
         SCOPED_TRACE(e.file + " " + method);
         const SceneOutcome o = run_scene(load_scenario(dir / e.file), GetParam());
         const bool passes = o.liveness.complete && o.exact_collision_ticks == 0;

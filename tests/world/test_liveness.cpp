@@ -74,7 +74,9 @@ TEST(Liveness, AwayLongerThanTheWindowIsPushedOff) {
 TEST(Liveness, StillAwayAtTheEndCountsTheOpenStretch) {
     // Arrives at t = 1 s, leaves at t = 2 s and never comes back; the run ends at t = 15 s.
     LivenessTracker tr({spec(Vec2(10, 0), 10.0, 2.0)}, kDt);
-    feed(tr, 150, [](std::size_t, int k) { return k < 10 ? Vec2(0, 0) : k < 20 ? Vec2(10, 0) : Vec2(30, 0); });
+    feed(tr, 150, [](std::size_t, int k) {
+        return k < 10 ? Vec2(0, 0) : k < 20 ? Vec2(10, 0) : Vec2(30, 0);
+    });
     const AgentLiveness a = tr.agent(0);
     EXPECT_NEAR(a.time_away, 13.1, 1e-9);  // samples k = 20 .. 150: 131 of them
     EXPECT_TRUE(a.pushed_off);
@@ -175,11 +177,10 @@ TEST(Liveness, RouteLengthThroughWaypoints) {
     const RoutePlanner far({Polygon{{100, 100}, {101, 100}, {101, 101}, {100, 101}}}, 0.5);
     EXPECT_NEAR(free_flow_route_length(&far, Vec2(0, 0), via, Vec2(0, 0)), 12.0, 1e-9);
     // A goal enclosed by a ring of walls has no route.
-    const RoutePlanner walls({Polygon{{-5, -5}, {5, -5}, {5, -4}, {-5, -4}},
-                              Polygon{{-5, 4}, {5, 4}, {5, 5}, {-5, 5}},
-                              Polygon{{-5, -4}, {-4, -4}, {-4, 4}, {-5, 4}},
-                              Polygon{{4, -4}, {5, -4}, {5, 4}, {4, 4}}},
-                             0.5);
+    const RoutePlanner walls(
+        {Polygon{{-5, -5}, {5, -5}, {5, -4}, {-5, -4}}, Polygon{{-5, 4}, {5, 4}, {5, 5}, {-5, 5}},
+         Polygon{{-5, -4}, {-4, -4}, {-4, 4}, {-5, 4}}, Polygon{{4, -4}, {5, -4}, {5, 4}, {4, 4}}},
+        0.5);
     EXPECT_LT(free_flow_route_length(&walls, Vec2(20, 0), {}, Vec2(0, 0)), 0.0);
 }
 

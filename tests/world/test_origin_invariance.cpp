@@ -80,7 +80,8 @@ TEST(OriginInvariance, MovingTheOutlineInItsFrameChangesNoOutcome) {
             wb.step();
             for (std::size_t i = 0; i < wa.agent_count(); ++i) {
                 const Pose pb = wb.pose(i);
-                const Vec2 centre_b = pb.position + rotate(d, std::cos(pb.angle), std::sin(pb.angle));
+                const Vec2 centre_b =
+                    pb.position + rotate(d, std::cos(pb.angle), std::sin(pb.angle));
                 worst = std::max(worst, (wa.pose(i).position - centre_b).norm());
             }
         }
@@ -94,8 +95,9 @@ TEST(OriginInvariance, MovingTheOutlineInItsFrameChangesNoOutcome) {
             EXPECT_NEAR(ta, tb, 0.5) << "agent " << i;
         }
         EXPECT_EQ(wa.liveness().summary().arrived, wb.liveness().summary().arrived);
-        std::cout << method_name(m) << ": largest body-centre difference " << worst << " m, arrived "
-                  << wb.liveness().summary().arrived << "/" << wb.agent_count() << "\n";
+        std::cout << method_name(m) << ": largest body-centre difference " << worst
+                  << " m, arrived " << wb.liveness().summary().arrived << "/" << wb.agent_count()
+                  << "\n";
     }
 }
 
