@@ -128,11 +128,12 @@ int audit(const AuditArgs& a) {
                     ratio(l.median_delay_ratio), ratio(l.max_delay_ratio));
     }
     if (!results.empty())
-        std::printf("(liveness, docs/liveness.md: stalled = not at goal and moved < %g m in the last "
-                    "%g s; pushed = away > %g s after arriving)\n",
-                    results.front().liveness_params.stall_distance,
-                    results.front().liveness_params.stall_window,
-                    results.front().liveness_params.stall_window);
+        std::printf(
+            "(liveness, docs/liveness.md: stalled = not at goal and moved < %g m in the last "
+            "%g s; pushed = away > %g s after arriving)\n",
+            results.front().liveness_params.stall_distance,
+            results.front().liveness_params.stall_window,
+            results.front().liveness_params.stall_window);
     return 0;
 }
 

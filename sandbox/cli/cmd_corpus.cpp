@@ -91,14 +91,19 @@ int report(const ReportArgs& a) {
         for (std::size_t j; (j = next++) < n;) {
             out[j] = matrvo::run_scene(scenes[j / methods.size()], methods[j % methods.size()]);
             const std::size_t d = ++done;
-            std::lock_guard<std::mutex> lock(print);
-            std::fprintf(stderr, "\r%zu/%zu runs", d, n);
+            const auto& o = out[j];
+            std::lock_guard<std::mutex> lock(print);  // one line per finished run, as they end
+            std::fprintf(stderr, "%zu/%zu %s %s: %zu/%zu arrived, %zu pair-ticks, %zu stalled, "
+                                 "%zu pushed off, %.1f s\n",
+                         d, n, entries[j / methods.size()].file.c_str(),
+                         std::string(matrvo::method_name(methods[j % methods.size()])).c_str(),
+                         o.liveness.arrived, o.liveness.agents, o.exact_collision_ticks,
+                         o.liveness.stalled, o.liveness.pushed_off, o.wall_ms / 1000.0);
         }
     };
     std::vector<std::thread> pool;
     for (int k = 0; k < std::min<int>(a.jobs, static_cast<int>(n)); ++k) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
-    std::fprintf(stderr, "\n");
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

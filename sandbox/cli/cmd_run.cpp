@@ -92,7 +92,8 @@ int run(const RunArgs& a) {
                          {"table_memory_bytes", world.simulation().table_memory_bytes()},
                          {"trajectory_hash", world.trajectory_hash()},
                          {"liveness", matrvo::cli::liveness_json(world.liveness().summary())},
-                         {"liveness_agents", matrvo::cli::liveness_agents_json(world.liveness())}};
+                         {"liveness_agents",
+                          matrvo::cli::liveness_agents_json(world.liveness())}};
         std::cout << j.dump(2) << "\n";
     } else {
         std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"
