@@ -91,9 +91,13 @@ double compare(const Runs& r, Method m, bool exact_motion) {
         const double ta = wa.liveness().agent(i).arrival_time;
         const double tb = wb.liveness().agent(i).arrival_time;
         EXPECT_EQ(ta >= 0.0, tb >= 0.0) << "agent " << i;
-        if (exact_motion) EXPECT_NEAR(ta, tb, 1e-9) << "agent " << i;
+        if (exact_motion) {
+            EXPECT_NEAR(ta, tb, 1e-9) << "agent " << i;
+        }
     }
-    if (exact_motion) EXPECT_LT(worst, 1e-3);
+    if (exact_motion) {
+        EXPECT_LT(worst, 1e-3);
+    }
     return worst;
 }
 
