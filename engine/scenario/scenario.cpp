@@ -65,6 +65,18 @@ struct Reader {
         if (v < lo || v > 10'000'000) fail(p, "out of range (" + std::to_string(lo) + "..1e7)");
         return static_cast<int>(v);
     }
+    double at_least(const json& obj, const char* key, const std::string& path, double lo,
+                    double hi, double dflt) const {
+        const double v = number(obj, key, path, dflt);
+        if (!(v >= lo && v <= hi))
+            fail(path + "/" + key, "out of range (" + json(lo).dump() + ".." + json(hi).dump() + ")");
+        return v;
+    }
+    bool boolean(const json& obj, const char* key, const std::string& path, bool dflt) const {
+        if (!obj.contains(key)) return dflt;
+        if (!obj[key].is_boolean()) fail(path + "/" + key, "expected true or false");
+        return obj[key].get<bool>();
+    }
     std::string string(const json& obj, const char* key, const std::string& path,
                        const std::string& dflt) const {
         if (!obj.contains(key)) return dflt;
@@ -345,7 +357,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
                                        "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
-                                       "horizon_backoff", "via_radius"});
+                                       "horizon_backoff", "via_radius", "liveness",
+                                       "liveness_window", "liveness_stall_distance",
+                                       "liveness_turn_rate", "liveness_max_turn",
+                                       "liveness_priority_gain", "liveness_park_gain"});
         s.tau = r.positive(p, "tau", "/params", s.tau);
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle);
         s.neighbour_dist = r.positive(p, "neighbour_dist", "/params", s.neighbour_dist);
@@ -357,6 +372,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
             r.non_negative(p, "ctmat_margin_time", "/params", s.ctmat_margin_time);
         s.horizon_backoff = r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0);
         s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius);
+        LivenessParams& l = s.liveness;
+        l.enabled = r.boolean(p, "liveness", "/params", l.enabled);
+        l.window = r.positive(p, "liveness_window", "/params", l.window);
+        l.stall_distance = r.non_negative(p, "liveness_stall_distance", "/params", l.stall_distance);
+        l.turn_rate = r.non_negative(p, "liveness_turn_rate", "/params", l.turn_rate);
+        l.max_turn = r.at_least(p, "liveness_max_turn", "/params", 0.0, 3.0, l.max_turn);
+        l.priority_gain = r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
+        l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
@@ -408,7 +431,14 @@ std::string scenario_to_json(const Scenario& s) {
                    {"ctmat_margin", s.ctmat_margin},
                    {"ctmat_margin_time", s.ctmat_margin_time},
                    {"horizon_backoff", s.horizon_backoff},
-                   {"via_radius", s.via_radius}};
+                   {"via_radius", s.via_radius},
+                   {"liveness", s.liveness.enabled},
+                   {"liveness_window", s.liveness.window},
+                   {"liveness_stall_distance", s.liveness.stall_distance},
+                   {"liveness_turn_rate", s.liveness.turn_rate},
+                   {"liveness_max_turn", s.liveness.max_turn},
+                   {"liveness_priority_gain", s.liveness.priority_gain},
+                   {"liveness_park_gain", s.liveness.park_gain}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;

@@ -17,6 +17,7 @@
 #include "geometry/types.hpp"
 #include "shape/shape_model.hpp"
 #include "steer/agent_def.hpp"
+#include "steer/liveness.hpp"
 #include "steer/method.hpp"
 
 namespace matrvo {
@@ -96,6 +97,7 @@ struct Scenario {
     double ctmat_margin_time = 0.2 / 3.0;  // s, SimParams::ctmat_margin_time
     int horizon_backoff = 3;    // SimParams::horizon_backoff
     double via_radius = 1.0;    // m, a waypoint counts as passed within this distance
+    LivenessParams liveness;    // SimParams::liveness (its seed is replaced by `seed`)
     std::uint64_t seed = 1;
     double duration = 60.0;  // s; steps = ceil(duration / time_step) unless max_steps > 0
     int max_steps = 0;

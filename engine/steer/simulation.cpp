@@ -65,6 +65,7 @@ void check_params(const SimParams& p) {
     if (!(p.ctmat_margin_time >= 0) || !std::isfinite(p.ctmat_margin_time))
         bad("ctmat_margin_time must be >= 0");
     if (p.horizon_backoff < 0) bad("horizon_backoff must be >= 0");
+    check_liveness_params(p.liveness);
 }
 
 // Persistent state of one agent slot.
@@ -142,6 +143,9 @@ struct Simulation::Impl {
 
     std::unique_ptr<ThreadPool> pool;
     std::vector<WorkerScratch> scratch;
+
+    LivenessLayer live;  // per slot
+    std::vector<LivenessLayer::AgentInput> live_in;
 
     explicit Impl(const SimParams& p) : params(p) { check_params(p); }
 
@@ -248,6 +252,36 @@ struct Simulation::Impl {
         return d * (speed / dist);
     }
 
+    // The liveness layer's factor on the responsibility weight of a slot (1 when off).
+    double live_weight(std::uint32_t slot) const {
+        return params.liveness.enabled ? live.status(slot).weight : 1.0;
+    }
+    // The built-in preferred velocity turned by the liveness layer (an override is kept as is).
+    Vec2 live_preferred(std::uint32_t slot, const Vec2& pref) const {
+        if (!params.liveness.enabled || slots[slot].pref_override) return pref;
+        const double turn = live.status(slot).turn;
+        return turn > 0.0 ? turn_right(pref, turn) : pref;
+    }
+
+    // Advances the liveness layer from the current state (serial; before prepare).
+    void update_liveness(double dt) {
+        if (!params.liveness.enabled) return;
+        live_in.clear();
+        for (std::uint32_t i = 0; i < slots.size(); ++i) {
+            const AgentSlot& s = slots[i];
+            if (!s.alive) continue;
+            LivenessLayer::AgentInput in;
+            in.slot = i;
+            in.pos = s.pos;
+            in.has_goal = s.def.goal.has_value();
+            in.goal = in.has_goal ? *s.def.goal : s.pos;
+            in.remaining = (in.goal - s.pos).norm();
+            in.at_goal = in.has_goal && in.remaining <= s.def.goal_radius;
+            live_in.push_back(in);
+        }
+        live.update(params.liveness, live_in, dt);
+    }
+
     // Copies the live agents into the dense arrays and moves every representation into the world
     // frame. Dense order is slot order.
     void prepare(double dt) {
@@ -294,9 +328,9 @@ struct Simulation::Impl {
             d_sn[i] = sn;
             d_max_speed[i] = s.def.max_speed;
             d_speed_bound[i] = std::max(s.def.max_speed, s.vel.norm());
-            d_resp[i] = s.def.responsibility;
+            d_resp[i] = s.def.responsibility * live_weight(dense_slot[i]);
             d_kind[i] = s.kind;
-            s.pref = preferred(s, dt);
+            s.pref = live_preferred(dense_slot[i], preferred(s, dt));
             d_pref[i] = s.pref;
             const Vec2 bc = rotate(k.bound.c, cs, sn) + s.pos;
             d_bound[i] = Circle{bc, k.bound.r};
@@ -427,46 +461,12 @@ struct Simulation::Impl {
                            s.def.heading, v, d_pref[a], s.def.max_turn_rate, w.fit);
     }
 
-    // See SimParams::sidestep. Only the objective changes: the result still satisfies every
-    // half-plane the first solve had (or is the same least-penetration point when infeasible).
-    Vec2 sidestep(std::uint32_t a, const Vec2& v, std::size_t n_obst, WorkerScratch& w) {
-        const Vec2& pref = d_pref[a];
-        const double speed = pref.norm();
-        if (!w.lp.feasible || speed < 1e-9 || d_neigh_count[a] == 0) return v;
-        if (v.dot(pref) >= 0.25 * speed * speed) return v;
-        const std::uint32_t b = w.neighbours[0].index;  // nearest neighbour
-        const Vec2 dir = pref / speed;
-        const Vec2 away = d_bound[a].c - d_bound[b].c;
-        Vec2 side = perp(dir);             // left of the preferred direction
-        if (side.dot(away) <= 0) side = -side;  // away from the neighbour; right when aligned
-        const Vec2 v2 = solve_velocity(w.lines, n_obst, d_max_speed[a], pref + speed * side, w.lp);
-        if (!w.lp.feasible) {
-            w.lp.feasible = true;  // keep the first, feasible answer
-            return v;
-        }
-        return v2;
-    }
-
-    // See SimParams::horizon_backoff. The agents' horizon is halved (the obstacle horizon and
-    // the obstacle lines are kept); when every shorter horizon is infeasible too, the answer is
-    // the least-penetration point of the shortest one.
-    Vec2 solve_with_shorter_horizons(const ConstraintFrame& f, std::uint32_t a, double dt,
-                                     Vec2 v, std::size_t n_obst, WorkerScratch& w) {
-        ConstraintFrame g = f;
-        for (int h = 0; h < params.horizon_backoff && !w.lp.feasible && g.tau > dt; ++h) {
-            g.tau = std::max(dt, 0.5 * g.tau);
-            w.lines.resize(n_obst);
-            add_agent_lines(g, a, w);
-            v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
-        }
-        return v;
-    }
-
     void compute(double dt) {
         ensure_threads();
         ensure_ervo_tables();
         ensure_tuple_table();
         rebuild_edges();
+        update_liveness(dt);
         prepare(dt);
         const ConstraintFrame f = frame(dt);
         const std::size_t n = dense_slot.size();
@@ -481,9 +481,20 @@ struct Simulation::Impl {
                 Vec2 v = solve_velocity(w.lines, n_obst, d_max_speed[a], d_pref[a], w.lp);
                 if (!w.lp.feasible && params.horizon_backoff > 0) {
                     ++w.shortened;
-                    v = solve_with_shorter_horizons(f, a, dt, v, n_obst, w);
+                    ConstraintFrame g = f;  // the obstacle horizon and lines are kept
+                    v = solve_with_shorter_horizons(
+                        params.horizon_backoff, f.tau, dt, v, w.lines, n_obst, d_max_speed[a],
+                        d_pref[a], w.lp, [&](double tau) {
+                            g.tau = tau;
+                            w.lines.resize(n_obst);
+                            add_agent_lines(g, a, w);
+                        });
                 }
-                if (params.sidestep) v = sidestep(a, v, n_obst, w);
+                if (params.sidestep)
+                    v = sidestep(w.lines, n_obst, d_max_speed[a], d_pref[a], v, d_bound[a].c,
+                                 d_neigh_count[a] > 0 ? &d_bound[w.neighbours[0].index].c
+                                                      : nullptr,
+                                 w.lp);
                 d_new_vel[a] = v;
                 d_new_heading[a] = heading_after(f, a, v, dt, w);
                 w.neighbour_count += d_neigh_count[a];
@@ -551,6 +562,7 @@ AgentId Simulation::add_agent(const AgentDef& def) {
     s.pref = Vec2::Zero();
     s.pref_override.reset();
     s.computed = false;
+    m.live.reset_slot(slot);
     ++m.alive;
     ++m.epoch;
     return m.id_of(slot);
@@ -650,6 +662,16 @@ void Simulation::set_max_speed(AgentId id, double max_speed) {
     AgentSlot& s = m.agent(id);
     s.def.max_speed = max_speed;
     s.kind = m.kind_for(s.def);  // the steering margin may depend on the speed
+}
+
+LivenessStatus Simulation::liveness(AgentId id) const {
+    impl_->agent(id);
+    return impl_->live.status(id.index - 1);
+}
+
+double Simulation::effective_responsibility(AgentId id) const {
+    const AgentSlot& s = impl_->agent(id);
+    return s.def.responsibility * impl_->live_weight(id.index - 1);
 }
 
 ObstacleId Simulation::add_obstacle(const Polygon& world_polygon) {

@@ -20,6 +20,7 @@
 #include "geometry/types.hpp"
 #include "steer/agent_def.hpp"
 #include "steer/half_plane.hpp"
+#include "steer/liveness.hpp"
 #include "steer/method.hpp"
 
 namespace matrvo {
@@ -67,6 +68,9 @@ struct SimParams {
     // is collision-free over a shorter horizon is preferred to one that penetrates the longer one
     // (Theorem 2 then holds for the shorter horizon). 0 gives ORCA's plain fallback.
     int horizon_backoff = 3;
+    // Stall detection, symmetry breaking, priorities and parked agents yielding (liveness.hpp,
+    // docs/liveness_layer.md): only preferred velocities and responsibility weights change.
+    LivenessParams liveness;
 };
 
 // The clearance the CTMAT steering tuples of an agent with this max speed carry
@@ -127,6 +131,11 @@ public:
     void set_preferred_velocity(AgentId id, std::optional<Vec2> v);
     void set_responsibility(AgentId id, double w);
     void set_max_speed(AgentId id, double max_speed);
+    // What the liveness layer decided for this agent in the last compute_velocities.
+    LivenessStatus liveness(AgentId id) const;
+    // The responsibility weight the constraints use now: the agent's own times the liveness
+    // layer's factor (1 when the layer is off).
+    double effective_responsibility(AgentId id) const;
 
     // ---- static obstacles: simple polygons in the world frame, convex or not ----
     // Throws std::invalid_argument for fewer than 3 vertices or non-finite coordinates.

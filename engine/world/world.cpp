@@ -86,6 +86,8 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
     p.ctmat_margin = scenario_.ctmat_margin;
     p.ctmat_margin_time = scenario_.ctmat_margin_time;
     p.horizon_backoff = scenario_.horizon_backoff;
+    p.liveness = scenario_.liveness;
+    p.liveness.seed = scenario_.seed;
     p.threads = std::max(1, options.threads);
     sim_ = std::make_unique<Simulation>(p);
 

@@ -1,0 +1,123 @@
+#pragma once
+// The liveness layer and the fallback heuristics of the steering step (docs/liveness_layer.md).
+//
+// Everything here changes only what an agent *wants*: its preferred velocity and its share of
+// the avoidance effort between two agents (w_A / (w_A + w_B) with both weights seen alike by both
+// agents, so the two shares still sum to one). No half-plane is removed or loosened, so the
+// linear program's feasible set, and with it Theorem 2, is what the constraint builders made.
+//
+// Per agent (serial, once per compute_velocities, O(N), no allocation after the first steps):
+//   - a ring buffer of positions over SimParams::liveness.window: the agent is *stalled* when it
+//     has a goal, is not at it and came less than stall_distance closer to its (current) goal
+//     over the window -- standing still, or circling in a slowly turning pinwheel;
+//   - a stalled agent's preferred velocity turns to its right by an angle that grows with the
+//     time stalled (a side convention every agent shares), scaled by a per-agent factor drawn
+//     from the seed and the agent's slot (never from a global generator);
+//   - stalled agents are ordered by remaining distance, then slot: the farther from its goal,
+//     the larger its responsibility weight (up to priority_gain times its own);
+//   - an agent at its goal (parked) takes park_gain times its weight: it clears the way and, its
+//     goal unchanged, is steered back to it when pushed off.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geometry/types.hpp"
+#include "steer/half_plane.hpp"
+#include "steer/lp2d.hpp"
+
+namespace matrvo {
+
+struct LivenessParams {
+    bool enabled = true;          // false: the plain method (sidestep and back-off still apply)
+    double window = 3.0;          // s, the stall window
+    double stall_distance = 0.3;  // m: less progress to the goal over the window is a stall
+    double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference
+    double max_turn = 1.3;        // rad, the largest turn
+    double priority_gain = 4.0;   // weight factor of the last stalled agent in the order (>= 1)
+    double park_gain = 20.0;      // weight factor of an agent at its goal (>= 1)
+    std::uint64_t seed = 1;       // the per-agent factors (a scenario's seed)
+    bool operator==(const LivenessParams&) const = default;
+};
+
+// Throws std::invalid_argument naming the field for a non-finite or out-of-range value.
+void check_liveness_params(const LivenessParams& p);
+
+// What the layer decided for one agent this step (for tests, statistics and drawing).
+struct LivenessStatus {
+    bool stalled = false;
+    bool parked = false;      // at its goal
+    double stall_time = 0.0;  // s, grows while stalled, shrinks as fast once moving again
+    double turn = 0.0;        // rad, clockwise turn applied to the preferred velocity
+    double weight = 1.0;      // factor on the responsibility weight
+};
+
+// The layer's per-agent memory, indexed by the caller's stable agent slot.
+class LivenessLayer {
+  public:
+    // One call per agent slot when the slot is (re)used: forgets its history.
+    void reset_slot(std::uint32_t slot);
+
+    // The input of one live agent for update().
+    struct AgentInput {
+        std::uint32_t slot = 0;
+        Vec2 pos = Vec2::Zero();
+        bool has_goal = false;
+        Vec2 goal = Vec2::Zero();
+        bool at_goal = false;
+        double remaining = 0.0;  // m to the goal
+    };
+
+    // Advances the layer by dt for the live agents (any order; results depend on slots only).
+    void update(const LivenessParams& p, std::span<const AgentInput> agents, double dt);
+
+    // The status of a slot after the last update (default: nothing changed).
+    const LivenessStatus& status(std::uint32_t slot) const;
+
+  private:
+    static constexpr int kSamples = 8;
+    struct Memory {
+        std::array<Vec2, kSamples> samples{};
+        int count = 0, next = 0;
+        double since_sample = 0.0;
+        LivenessStatus status;
+    };
+    std::vector<Memory> memory_;
+    std::vector<std::uint32_t> order_;  // stalled agents, reused between steps
+    std::vector<double> key_;           // remaining distance by slot, reused
+};
+
+// The per-agent factor in [0.75, 1.25] drawn from (seed, slot) by a fixed integer hash.
+double liveness_agent_factor(std::uint64_t seed, std::uint32_t slot);
+
+// `v` turned clockwise (to the right of its direction) by `angle` radians.
+Vec2 turn_right(const Vec2& v, double angle);
+
+// SimParams::sidestep: when the solved velocity v makes less than a quarter of the preferred
+// speed along the preferred velocity, solve the same lines again with the preference turned 45
+// degrees away from the nearest neighbour (right when exactly aligned). The second answer is kept
+// only if that program is feasible; `lp.feasible` stays true either way. Only the objective
+// changes: the answer satisfies every line the first solve had.
+Vec2 sidestep(std::span<const HalfPlane> lines, std::size_t n_obst, double max_speed,
+              const Vec2& pref, const Vec2& v, const Vec2& self_centre, const Vec2* nearest_centre,
+              LpScratch& lp);
+
+// SimParams::horizon_backoff: while infeasible, halve the agents' horizon (never below dt) and
+// solve again, at most `backoff` times; the obstacle lines ([0, n_obst)) and their horizon are
+// kept. rebuild(tau) must cut `lines` back to n_obst and append the agent lines at horizon tau.
+// When every shorter horizon is infeasible too, the answer is the least-penetration point of the
+// shortest one.
+template <class RebuildAgentLines>
+Vec2 solve_with_shorter_horizons(int backoff, double tau, double dt, Vec2 v,
+                                 std::vector<HalfPlane>& lines, std::size_t n_obst,
+                                 double max_speed, const Vec2& pref, LpScratch& lp,
+                                 RebuildAgentLines&& rebuild) {
+    for (int h = 0; h < backoff && !lp.feasible && tau > dt; ++h) {
+        tau = std::max(dt, 0.5 * tau);
+        rebuild(tau);
+        v = solve_velocity(lines, n_obst, max_speed, pref, lp);
+    }
+    return v;
+}
+
+}  // namespace matrvo

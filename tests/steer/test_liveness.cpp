@@ -1,0 +1,216 @@
+// The liveness layer (steer/liveness.hpp): it never touches the half-planes beyond the
+// responsibility weights, it is deterministic for any thread count, it frees a symmetric jam,
+// and a parked agent pushed off its goal returns to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "steer/liveness.hpp"
+#include "steer/simulation.hpp"
+#include "test_simulation_util.hpp"
+
+namespace matrvo {
+namespace {
+
+constexpr double kDt = 0.1;
+
+SimParams params_with(Method m, bool live, int threads = 1) {
+    SimParams p;
+    p.method = m;
+    p.threads = threads;
+    p.liveness.enabled = live;
+    return p;
+}
+
+// n agents of one shape evenly on a circle, each heading for the antipodal point.
+std::vector<AgentId> add_ring(Simulation& sim, const std::string& shape, int n, double radius) {
+    std::vector<AgentId> ids;
+    for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / n;
+        AgentDef d;
+        d.shape = test::shape(shape);
+        d.position = radius * Vec2(std::cos(a), std::sin(a));
+        d.goal = -d.position;
+        d.heading = a + std::numbers::pi;
+        d.max_speed = 3.0;
+        d.pref_speed = 2.5;
+        d.goal_radius = 1.0;
+        ids.push_back(sim.add_agent(d));
+    }
+    return ids;
+}
+
+std::size_t overlapping_pairs(const Simulation& sim, const std::vector<AgentId>& ids) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        for (std::size_t j = i + 1; j < ids.size(); ++j)
+            n += test::outlines_overlap(sim, ids[i], ids[j]) ? 1 : 0;
+    return n;
+}
+
+struct RingOutcome {
+    std::size_t at_goal = 0;
+    std::size_t overlap_ticks = 0;
+    bool stalled_seen = false;
+};
+
+RingOutcome run_ring(Method m, bool live, int steps) {
+    Simulation sim(params_with(m, live));
+    const auto ids = add_ring(sim, "sedan", 6, 8.0);
+    RingOutcome out;
+    for (int t = 0; t < steps; ++t) {
+        sim.step(kDt);
+        out.overlap_ticks += overlapping_pairs(sim, ids);
+        for (AgentId id : ids) out.stalled_seen = out.stalled_seen || sim.liveness(id).stalled;
+    }
+    for (AgentId id : ids) out.at_goal += sim.reached_goal(id) ? 1 : 0;
+    return out;
+}
+
+// Six sedans on an 8 m ring in perfect symmetry: the plain matrvo freezes in the middle, every
+// agent's optimum pinned by its two neighbours. Turning right and the stalled order free it.
+TEST(Liveness, SymmetricRingJamsWithoutTheLayerAndCompletesWithIt) {
+    const RingOutcome off = run_ring(Method::matrvo, false, 400);
+    EXPECT_EQ(off.at_goal, 0u);
+    const RingOutcome on = run_ring(Method::matrvo, true, 400);
+    EXPECT_TRUE(on.stalled_seen);
+    EXPECT_EQ(on.at_goal, 6u);
+    EXPECT_EQ(on.overlap_ticks, 0u);
+}
+
+// Drives the ring into its jam with the layer on, then compares the constraint lines of the
+// same state with the layer off and every responsibility set to the weight the layer used: the
+// lines must be identical, bit for bit (the layer changes weights and preferences only).
+TEST(Liveness, HalfPlanesAreThoseOfTheEffectiveWeights) {
+    Simulation sim(params_with(Method::matrvo, true));
+    const auto ids = add_ring(sim, "sedan", 6, 8.0);
+    bool weighted = false;
+    for (int t = 0; t < 400 && !weighted; ++t) {
+        sim.step(kDt);
+        for (AgentId id : ids) weighted = weighted || sim.liveness(id).weight != 1.0;
+    }
+    ASSERT_TRUE(weighted) << "the layer never changed a weight";
+    std::vector<std::vector<HalfPlane>> on;
+    std::vector<double> w;
+    for (AgentId id : ids) {
+        on.push_back(sim.constraints(id, kDt));
+        w.push_back(sim.effective_responsibility(id));
+    }
+    SimParams off = sim.params();
+    off.liveness.enabled = false;
+    sim.set_params(off);
+    for (std::size_t i = 0; i < ids.size(); ++i) sim.set_responsibility(ids[i], w[i]);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const auto lines = sim.constraints(ids[i], kDt);
+        ASSERT_EQ(lines.size(), on[i].size());
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+            EXPECT_EQ(lines[k].point, on[i][k].point);
+            EXPECT_EQ(lines[k].direction, on[i][k].direction);
+        }
+    }
+}
+
+// While nobody is stalled or parked, the layer changes nothing: same lines as with it off.
+TEST(Liveness, FreeAgentsKeepTheirLines) {
+    Simulation on(params_with(Method::matrvo, true)), off(params_with(Method::matrvo, false));
+    const auto a = add_ring(on, "sedan", 6, 8.0);
+    const auto b = add_ring(off, "sedan", 6, 8.0);
+    for (int t = 0; t < 10; ++t) {
+        on.step(kDt);
+        off.step(kDt);
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(on.position(a[i]), off.position(b[i]));
+        const auto la = on.constraints(a[i], kDt), lb = off.constraints(b[i], kDt);
+        ASSERT_EQ(la.size(), lb.size());
+        for (std::size_t k = 0; k < la.size(); ++k) {
+            EXPECT_EQ(la[k].point, lb[k].point);
+            EXPECT_EQ(la[k].direction, lb[k].direction);
+        }
+    }
+}
+
+// A dense ring of 140 pedestrians (more than one parallel chunk) jams and is freed by the layer;
+// one and two threads give the same trajectories bit for bit.
+TEST(Liveness, DeterministicForAnyThreadCount) {
+    std::vector<std::vector<Vec2>> runs;
+    for (int threads : {1, 2}) {
+        Simulation sim(params_with(Method::orca, true, threads));
+        const auto ids = add_ring(sim, "pedestrian", 140, 14.0);
+        bool stalled = false;
+        for (int t = 0; t < 250; ++t) {
+            sim.step(kDt);
+            for (AgentId id : ids) stalled = stalled || sim.liveness(id).stalled;
+        }
+        EXPECT_TRUE(stalled);
+        std::vector<Vec2> p;
+        for (AgentId id : ids) p.push_back(sim.position(id));
+        runs.push_back(p);
+    }
+    for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
+}
+
+// A sedan parked on its goal in the path of another: it yields (leaves its goal) and returns.
+TEST(Liveness, ParkedAgentPushedOffReturns) {
+    Simulation sim(params_with(Method::matrvo, true));
+    AgentDef d;
+    d.shape = test::shape("sedan");
+    d.max_speed = 3.0;
+    d.pref_speed = 2.5;
+    d.goal_radius = 0.5;
+    d.position = Vec2(0, 0);
+    d.goal = Vec2(0, 0);
+    d.heading = 0.5 * std::numbers::pi;
+    const AgentId parked = sim.add_agent(d);
+    d.position = Vec2(-15, 0);
+    d.goal = Vec2(15, 0);
+    d.heading = 0.0;
+    const AgentId mover = sim.add_agent(d);
+    const std::vector<AgentId> ids{parked, mover};
+    double farthest = 0.0;
+    std::size_t overlaps = 0;
+    bool parked_seen = false;
+    for (int t = 0; t < 400; ++t) {
+        sim.step(kDt);
+        parked_seen = parked_seen || sim.liveness(parked).parked;
+        farthest = std::max(farthest, sim.position(parked).norm());
+        overlaps += overlapping_pairs(sim, ids);
+    }
+    EXPECT_TRUE(parked_seen);
+    EXPECT_GT(farthest, d.goal_radius);     // it was pushed off
+    EXPECT_TRUE(sim.reached_goal(parked));  // and came back
+    EXPECT_TRUE(sim.reached_goal(mover));
+    EXPECT_EQ(overlaps, 0u);
+}
+
+TEST(Liveness, AgentFactorIsAFixedFunctionOfSeedAndSlot) {
+    // Within its range, equal for equal inputs, different for different slots or seeds.
+    for (std::uint32_t s = 0; s < 100; ++s) {
+        const double f = liveness_agent_factor(7, s);
+        EXPECT_GE(f, 0.75);
+        EXPECT_LT(f, 1.25);
+        EXPECT_EQ(f, liveness_agent_factor(7, s));
+    }
+    EXPECT_NE(liveness_agent_factor(7, 3), liveness_agent_factor(7, 4));
+    EXPECT_NE(liveness_agent_factor(7, 3), liveness_agent_factor(8, 3));
+}
+
+TEST(Liveness, TurnRightIsClockwise) {
+    const Vec2 v = turn_right(Vec2(1, 0), 0.5 * std::numbers::pi);
+    EXPECT_NEAR(v.x(), 0.0, 1e-15);
+    EXPECT_NEAR(v.y(), -1.0, 1e-15);
+}
+
+TEST(Liveness, InvalidParametersThrow) {
+    SimParams p;
+    p.liveness.window = 0.0;
+    EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    p = SimParams{};
+    p.liveness.priority_gain = 0.5;
+    EXPECT_THROW(Simulation{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace matrvo
