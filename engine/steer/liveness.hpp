@@ -29,7 +29,9 @@
 namespace matrvo {
 
 struct LivenessParams {
-    bool enabled = true;          // false: the plain method (sidestep and back-off still apply)
+    // Off by default until it is measured on every shipped scene (docs/liveness_layer.md);
+    // off gives the plain methods bit for bit (sidestep and back-off still apply).
+    bool enabled = false;
     double window = 3.0;          // s, the stall window
     double stall_distance = 0.3;  // m: less progress to the goal over the window is a stall
     double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference

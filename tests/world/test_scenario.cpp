@@ -145,8 +145,28 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                  "/params/horizon_backoff", "out of range");
     expect_error(with_agents(kAgent0, R"("params": {"via_radius": 0}, )"), "/params/via_radius",
                  "must be > 0");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness": 1}, )"), "/params/liveness",
+                 "expected true or false");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_priority_gain": 0.5}, )"),
+                 "/params/liveness_priority_gain", "out of range");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_max_turn": 4}, )"),
+                 "/params/liveness_max_turn", "out of range");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_window": 0}, )"),
+                 "/params/liveness_window", "must be > 0");
     expect_error(R"({"name": "t"})", "/agents", "no agents");
     expect_error("{", "/", "invalid JSON");
+}
+
+TEST(Scenario, LivenessParamsRoundTrip) {
+    const std::string body = with_agents(
+        kAgent0, R"("params": {"liveness": true, "liveness_window": 2, "liveness_park_gain": 5}, )");
+    const LoadedScenario sc = load_scenario(write("live.json", body), kShapes);
+    EXPECT_TRUE(sc.scenario.liveness.enabled);
+    EXPECT_EQ(sc.scenario.liveness.window, 2.0);
+    EXPECT_EQ(sc.scenario.liveness.park_gain, 5.0);
+    const fs::path saved = tmp_dir() / "live_saved.json";
+    save_scenario(sc.scenario, saved);
+    EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
 }
 
 TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
