@@ -152,8 +152,9 @@ TEST(Liveness, DeterministicForAnyThreadCount) {
     for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
 }
 
-// A sedan parked on its goal in the path of another: it yields (leaves its goal) and returns.
-TEST(Liveness, ParkedAgentPushedOffReturns) {
+// A sedan parked on its goal across the path of another: the layer marks it parked, the other
+// passes, both end at their goals without an overlap.
+TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
     Simulation sim(params_with(Method::matrvo, true));
     AgentDef d;
     d.shape = test::shape("sedan");
