@@ -94,6 +94,18 @@ struct Reader {
         if (!fits) fail(p, "out of range (" + std::to_string(lo) + ".." + std::to_string(hi) + ")");
         return static_cast<int>(j.get<long long>());
     }
+    double at_least(const json& obj, const char* key, const std::string& path, double lo,
+                    double hi, double dflt) const {
+        const double v = number(obj, key, path, dflt);
+        if (!(v >= lo && v <= hi))
+            fail(path + "/" + key, "out of range (" + json(lo).dump() + ".." + json(hi).dump() + ")");
+        return v;
+    }
+    bool boolean(const json& obj, const char* key, const std::string& path, bool dflt) const {
+        if (!obj.contains(key)) return dflt;
+        if (!obj[key].is_boolean()) fail(path + "/" + key, "expected true or false");
+        return obj[key].get<bool>();
+    }
     std::string string(const json& obj, const char* key, const std::string& path,
                        const std::string& dflt) const {
         if (!obj.contains(key)) return dflt;
@@ -398,7 +410,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
                                        "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
-                                       "horizon_backoff", "via_radius"});
+                                       "horizon_backoff", "via_radius", "liveness",
+                                       "liveness_window", "liveness_stall_distance",
+                                       "liveness_turn_rate", "liveness_max_turn",
+                                       "liveness_priority_gain", "liveness_park_gain"});
         using namespace limits;
         s.tau = r.positive(p, "tau", "/params", s.tau, kMaxHorizon, "s");
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle, kMaxHorizon, "s");
@@ -418,6 +433,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         s.horizon_backoff =
             r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0, kMaxHorizonBackoff);
         s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius, kMaxCoordinate, "m");
+        LivenessParams& l = s.liveness;
+        l.enabled = r.boolean(p, "liveness", "/params", l.enabled);
+        l.window = r.positive(p, "liveness_window", "/params", l.window, kMaxHorizon, "s");
+        l.stall_distance = r.non_negative(p, "liveness_stall_distance", "/params", l.stall_distance,
+                                          kMaxCoordinate, "m");
+        l.turn_rate = r.non_negative(p, "liveness_turn_rate", "/params", l.turn_rate, 10.0, "rad/s");
+        l.max_turn = r.at_least(p, "liveness_max_turn", "/params", 0.0, 3.0, l.max_turn);
+        l.priority_gain = r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
+        l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
@@ -487,7 +511,14 @@ std::string scenario_to_json(const Scenario& s) {
                    {"ctmat_margin", s.ctmat_margin},
                    {"ctmat_margin_time", s.ctmat_margin_time},
                    {"horizon_backoff", s.horizon_backoff},
-                   {"via_radius", s.via_radius}};
+                   {"via_radius", s.via_radius},
+                   {"liveness", s.liveness.enabled},
+                   {"liveness_window", s.liveness.window},
+                   {"liveness_stall_distance", s.liveness.stall_distance},
+                   {"liveness_turn_rate", s.liveness.turn_rate},
+                   {"liveness_max_turn", s.liveness.max_turn},
+                   {"liveness_priority_gain", s.liveness.priority_gain},
+                   {"liveness_park_gain", s.liveness.park_gain}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;
