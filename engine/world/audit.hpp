@@ -62,7 +62,7 @@ struct AuditResult {
     std::size_t exact_collision_pairs = 0;
     std::size_t obstacle_collision_ticks = 0;
     LivenessSummary liveness;  // docs/liveness.md
-    LivenessParams liveness_params;
+    LivenessMetricParams liveness_params;
 };
 
 // Runs `steps` ticks of the scenario with `method`, auditing every tick. `progress` (may be

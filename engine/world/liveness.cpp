@@ -8,7 +8,7 @@
 namespace matrvo {
 
 LivenessTracker::LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt,
-                                 LivenessParams params)
+                                 LivenessMetricParams params)
     : specs_(std::move(agents)), state_(specs_.size()), dt_(dt), params_(params) {
     window_ticks_ = std::max(1L, std::lround(params_.stall_window / dt_));
     history_.assign(specs_.size() * static_cast<std::size_t>(window_ticks_ + 1), Vec2::Zero());

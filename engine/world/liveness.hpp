@@ -19,7 +19,7 @@ namespace matrvo {
 class RoutePlanner;
 
 // The two thresholds of the stall and push-off tests, in one place.
-struct LivenessParams {
+struct LivenessMetricParams {
     // An agent not at its goal whose position at the end is less than `stall_distance` from its
     // position `stall_window` seconds earlier is stalled; an arrived agent outside its goal radius
     // for longer than `stall_window` at a stretch has been pushed off.
@@ -48,8 +48,8 @@ struct AgentLiveness {
     double free_flow_time = -1.0;   // s, route_length / pref_speed; < 0: no route or no goal
     double delay_ratio = -1.0;      // arrival_time / free_flow_time; < 0: undefined
     double path_ratio = -1.0;       // path_to_arrival / route_length; < 0: undefined
-    bool stalled = false;           // see LivenessParams
-    bool pushed_off = false;        // see LivenessParams
+    bool stalled = false;           // see LivenessMetricParams
+    bool pushed_off = false;        // see LivenessMetricParams
 };
 
 // Per run, at the current sample. Medians of an even count are the mean of the middle two;
@@ -73,7 +73,7 @@ struct LivenessSummary {
 class LivenessTracker {
   public:
     LivenessTracker() = default;
-    LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt, LivenessParams params = {});
+    LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt, LivenessMetricParams params = {});
 
     // One sample: positions[i] is agent i's origin. Allocation-free.
     void observe(std::span<const Vec2> positions);
@@ -81,7 +81,7 @@ class LivenessTracker {
     std::size_t agent_count() const { return specs_.size(); }
     int samples() const { return samples_; }
     double time() const { return samples_ > 0 ? (samples_ - 1) * dt_ : 0.0; }
-    const LivenessParams& params() const { return params_; }
+    const LivenessMetricParams& params() const { return params_; }
     AgentLiveness agent(std::size_t i) const;
     LivenessSummary summary() const;
 
@@ -98,7 +98,7 @@ class LivenessTracker {
     std::vector<LivenessAgentSpec> specs_;
     std::vector<State> state_;
     double dt_ = 0.1;
-    LivenessParams params_;
+    LivenessMetricParams params_;
     long window_ticks_ = 0;
     // The last window_ticks_ + 1 positions of every agent, a ring per agent (history_[i * len +
     // k]).

@@ -53,7 +53,7 @@ nlohmann::json liveness_agents_json(const LivenessTracker& t) {
     return rows;
 }
 
-void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessParams& p) {
+void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessMetricParams& p) {
     out << "arrived:           " << s.arrived << "/" << s.agents
         << (s.complete ? " (complete at " + fixed(s.completion_time, " s") + ")"
                        : std::string(" (not complete)"))

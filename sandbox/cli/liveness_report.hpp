@@ -12,6 +12,6 @@ namespace matrvo::cli {
 nlohmann::json liveness_json(const LivenessSummary& s);
 nlohmann::json liveness_agents_json(const LivenessTracker& t);
 // A few aligned lines in the style of `sandbox run`.
-void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessParams& p);
+void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessMetricParams& p);
 
 }  // namespace matrvo::cli

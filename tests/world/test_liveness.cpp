@@ -58,7 +58,7 @@ TEST(Liveness, ArrivesAtThreeLeavesForTwoSecondsReturns) {
 }
 
 TEST(Liveness, AwayLongerThanTheWindowIsPushedOff) {
-    LivenessParams p;
+    LivenessMetricParams p;
     p.stall_window = 1.5;  // the 2 s away from the goal exceed it
     LivenessTracker tr({spec(Vec2(10, 0), 10.0, 2.0)}, kDt, p);
     feed(tr, 80, [](std::size_t, int k) { return arrive_leave_return(k); });
