@@ -755,6 +755,7 @@ std::vector<HalfPlane> Simulation::constraints(AgentId id, double dt) const {
     m.slots = live.slots;
     m.kinds = live.kinds;
     m.obstacles = live.obstacles;
+    m.live = live.live;  // the liveness layer's weights and turns of the last step
     m.rebuild_edges();
     const bool ervo_ready = live.ervo_kinds == live.kinds.size();
     if (!ervo_ready) m.ensure_ervo_tables();

@@ -1,6 +1,8 @@
 #include "world/broad_phase.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace matrvo {
 
@@ -16,7 +18,13 @@ void BroadPhase::pairs(const std::vector<Vec2>& centres, const std::vector<doubl
     });
     for (int s = 0; s < n; ++s) {
         const int i = order_[s];
-        const double hi = centres[i].x() + radii[i] + margin;
+        // The sweep only stops the scan; the squared-distance test below decides. Both sides of
+        // the stop test are rounded sums (x - r_j against x + r_i + margin), which can differ by a
+        // few ulps from the exact comparison and lose a pair that touches exactly along x: stop
+        // a little later, never earlier.
+        const double reach_x = centres[i].x() + radii[i] + margin;
+        const double hi = reach_x + 8.0 * std::numeric_limits<double>::epsilon() *
+                                        (std::abs(centres[i].x()) + radii[i] + margin + 1.0);
         for (int t = s + 1; t < n; ++t) {
             const int j = order_[t];
             if (lo(j) > hi) break;

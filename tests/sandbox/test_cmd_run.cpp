@@ -140,7 +140,7 @@ TEST(CmdRun, BadInputIsAClearErrorWithExitCode2) {
     EXPECT_NE(slurp(err).find("--method: unknown method 'boids'"), std::string::npos) << slurp(err);
     r = sandbox("run " + (tmp_dir() / "missing.json").string(), err);
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(slurp(err).find("cannot open file"), std::string::npos);
+    EXPECT_NE(slurp(err).find("missing.json: file not found"), std::string::npos) << slurp(err);
 }
 
 TEST(CmdRun, TextSummaryAndNoProgressBarOnAPipe) {

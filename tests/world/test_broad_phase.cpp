@@ -139,8 +139,9 @@ TEST(BroadPhase, MatchesAllPairsOnRandomScenes) {
                 bp.pairs(s.centres, s.radii, margin, got);
                 const Pairs want = brute_force(s.centres, s.radii, margin);
                 const Pairs strict = without_ties(s, want, margin);
-                // Every pair found is a pair; every pair whose discs do not merely touch is found.
-                ASSERT_TRUE(std::includes(want.begin(), want.end(), got.begin(), got.end()) &&
+                // Exactly the brute-force pairs, touching ones included (and so every pair whose
+                // discs do not merely touch).
+                ASSERT_TRUE(got == want &&
                             std::includes(got.begin(), got.end(), strict.begin(), strict.end()))
                     << "seed " << seed << " n " << cs.n << " extent " << cs.extent << " margin "
                     << margin << "\n"
@@ -154,9 +155,9 @@ TEST(BroadPhase, MatchesAllPairsOnRandomScenes) {
 // definition (squared distance <= squared reach, both rounded the same way). The sweep stops at
 // the first disc whose left bound x_b - r_b exceeds x_a + r_a + margin; rounded, that bound can
 // exceed it by one ulp, and the pair is lost. Seed 1 of the random scenes has such a case.
-// Disabled until the sweep's stop test allows for rounding (it then decides nothing the squared
-// test does not decide again).
-TEST(BroadPhase, DISABLED_DiscsTouchingAlongTheSweepAxisArePairs) {
+// The sweep's stop test allows for that rounding (it decides nothing the squared test does not
+// decide again).
+TEST(BroadPhase, DiscsTouchingAlongTheSweepAxisArePairs) {
     const double xa = -4.8029572010983417, ra = 0.25877943130495173, rb = 1.0229332504646047;
     const double xb = xa + (ra + rb);
     const std::vector<Vec2> c{Vec2(xa, 4.5421669395398823), Vec2(xb, 4.5421669395398823)};

@@ -89,7 +89,7 @@ TEST(ScenarioLimits, NumbersThatGaveMessagesWithoutAFieldAreRefusedAtLoad) {
         "/agents/0/responsibility", "out of range");
     expect_error(scenario(R"("params": {"ctmat_margin": 1e300}, )"), "/params/ctmat_margin",
                  "out of range");
-    expect_error(scenario(R"("duration": 1e9, )"), "/duration", "ticks");
+    expect_error(scenario(R"("duration": 1e9, )"), "/duration", "out of range");
     // 2^63 does not fit a long long: refused, not wrapped to a negative number.
     expect_error(scenario(R"("max_steps": 9223372036854775808, )"), "/max_steps", "out of range");
 }
@@ -136,10 +136,12 @@ TEST(ScenarioLimits, ObstacleCountAndVerticesAreBounded) {
 }
 
 TEST(ScenarioLimits, GeneratedAgentsStayWithinTheCoordinateLimit) {
-    // Each field within range, but the far end of the stream (its goal) is not.
+    // Each field within range, but the far end of the stream (its goal) is not: 100 agents per
+    // stream in 10 rows x 10 columns; agent 0 starts at x = -offset = -95 000 and travels
+    // 2 offset + 9 spacing = 199 000 m, to x = 104 000 > 1e5.
     expect_error(generator(R"({"type": "two_streams", "shapes": ["pedestrian"], "count": 200,
-                               "spacing": 1000, "offset": 90000})"),
-                 "/generators/0 (agent 0)/position", "out of range");
+                               "spacing": 1000, "offset": 95000})"),
+                 "/generators/0 (agent 0)/goal", "out of range");
 }
 
 TEST(ScenarioLimits, ScenarioPathThatIsADirectoryIsRefused) {
