@@ -18,7 +18,8 @@ function(matrvo_test layer)
   # A scratch directory per test (tests/test_tmp.hpp), since ctest runs tests in parallel.
   target_compile_definitions(test_${layer} PRIVATE ${MATRVO_TEST_DEFS} "MATRVO_TEST_TMP=matrvo_test_tmp()")
   target_compile_options(test_${layer} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.hpp)
-  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Each test carries its layer as a label (`ctest -L world`), so CI can pick subsets by layer.
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${layer})
 endfunction()
 
 matrvo_test(geometry matrvo_geometry)
