@@ -2,6 +2,8 @@
 // numeric options out of range, not numbers, NaN, infinite or past an integer's range. Every one
 // exits with 2 and a message naming the path or the option, before any work is done.
 #include <gtest/gtest.h>
+
+#include "sandbox/shell_command.hpp"
 #include <sys/stat.h>
 
 #include <array>
@@ -28,14 +30,10 @@ Result sandbox(const std::string& args) {
     const fs::path err = fs::path(MATRVO_TEST_TMP) / "stderr.txt";
     const std::string cmd = std::string("\"") + MATRVO_SANDBOX_EXE + "\" " + args +
                             " </dev/null 2>\"" + err.string() + "\"";
+    const matrvo::test::CommandOutput o = matrvo::test::run_shell(cmd);
     Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.code = o.code;
+    r.out = o.out;
     std::ifstream in(err);
     r.err.assign(std::istreambuf_iterator<char>(in), {});
     return r;

@@ -1,6 +1,8 @@
 // `sandbox run`: JSON summary, recorded trajectory, bad input, and never overwriting the scenario.
 #include <gtest/gtest.h>
 
+#include "sandbox/shell_command.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -23,14 +25,10 @@ struct Result {
 Result sandbox(const std::string& args, const fs::path& err_file = {}) {
     std::string cmd = std::string("\"") + MATRVO_SANDBOX_EXE + "\" " + args;
     cmd += err_file.empty() ? " 2>/dev/null" : " 2>\"" + err_file.string() + "\"";
+    const matrvo::test::CommandOutput o = matrvo::test::run_shell(cmd);
     Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.code = o.code;
+    r.out = o.out;
     return r;
 }
 

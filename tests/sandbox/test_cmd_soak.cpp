@@ -1,6 +1,8 @@
 // `sandbox soak`: the memory verdict as pure functions (statm parsing, growth bound, checkpoints)
 // and the command's report on tiny runs (fields present, memory figures plausible, bad input).
 #include <gtest/gtest.h>
+
+#include "sandbox/shell_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -59,14 +61,10 @@ struct Result {
 
 Result sandbox(const std::string& args) {
     const std::string cmd = std::string("\"") + MATRVO_SANDBOX_EXE + "\" " + args + " 2>/dev/null";
+    const matrvo::test::CommandOutput o = matrvo::test::run_shell(cmd);
     Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.code = o.code;
+    r.out = o.out;
     return r;
 }
 
