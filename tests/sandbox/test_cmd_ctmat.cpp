@@ -299,7 +299,9 @@ TEST(CmdCtmat, BadOptionsFail) {
 TEST(CmdCtmat, MaxTuplesCapsTheCount) {
     const CliRun r = run_ctmat("--json --max-tuples 1 '" + shape("l_robot") + "' '" + shape("forklift") + "'");
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const auto& s : json::parse(r.out)["shapes"]) {
+    const json doc = json::parse(r.out);  // a named document: a range over a temporary's member
+                                           // would outlive the temporary
+    for (const auto& s : doc["shapes"]) {
         EXPECT_EQ(s["tuples"].size(), 1u);
         check_shape_json(s);
     }
