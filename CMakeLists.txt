@@ -18,6 +18,12 @@ set(MATRVO_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 add_library(matrvo_warnings INTERFACE)
 target_compile_options(matrvo_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${MATRVO_WERROR}>:-Werror>)
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++'s own std::string concatenation
+# ("lit" + std::string&&), a false positive fixed in GCC 13 (GCC bug 105329). It fires on
+# correct code anywhere a string is built that way, so it is off for GCC before 13.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(matrvo_warnings INTERFACE -Wno-restrict)
+endif()
 # Fuzzing (docs/fuzzing.md): libFuzzer needs clang; every target is built with coverage
 # instrumentation (fuzzer-no-link) on top of ASan + UBSan, so that one build serves both the
 # sanitizer test run and the fuzz targets (tests/fuzz, linked with -fsanitize=fuzzer).
