@@ -18,6 +18,8 @@ void check_liveness_params(const LivenessParams& p) {
          "max_turn must be in [0, 3] rad");
     need(std::isfinite(p.priority_gain) && p.priority_gain >= 1, "priority_gain must be >= 1");
     need(std::isfinite(p.park_gain) && p.park_gain >= 1, "park_gain must be >= 1");
+    need(std::isfinite(p.free_tolerance) && p.free_tolerance >= 0 && p.free_tolerance <= 1,
+         "free_tolerance must be in [0, 1]");
 }
 
 double liveness_agent_factor(std::uint64_t seed, std::uint32_t slot) {
@@ -68,7 +70,8 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         st.parked = !in.has_goal || in.at_goal;
         // Progress measured against the current goal, so that a new waypoint is no jump.
         const double progress = (in.goal - oldest).norm() - in.remaining;
-        st.stalled = !st.parked && m.count == kSamples && progress < p.stall_distance;
+        st.stalled =
+            !st.parked && !in.free && m.count == kSamples && progress < p.stall_distance;
         st.stall_time = st.stalled ? st.stall_time + dt : std::max(0.0, st.stall_time - dt);
         if (st.parked) st.stall_time = 0.0;
         st.turn = std::min(p.max_turn,

@@ -9,7 +9,8 @@
 // Per agent (serial, once per compute_velocities, O(N), no allocation after the first steps):
 //   - a ring buffer of positions over SimParams::liveness.window: the agent is *stalled* when it
 //     has a goal, is not at it and came less than stall_distance closer to its (current) goal
-//     over the window -- standing still, or circling in a slowly turning pinwheel;
+//     over the window -- standing still, or circling in a slowly turning pinwheel -- while
+//     held back (an agent the last step gave its preferred velocity is free, not stalled);
 //   - a stalled agent's preferred velocity turns to its right by an angle that grows with the
 //     time stalled (a side convention every agent shares), scaled by a per-agent factor drawn
 //     from the seed and the agent's slot (never from a global generator);
@@ -38,6 +39,10 @@ struct LivenessParams {
     double max_turn = 1.3;        // rad, the largest turn
     double priority_gain = 4.0;   // weight factor of the last stalled agent in the order (>= 1)
     double park_gain = 20.0;      // weight factor of an agent at its goal (>= 1)
+    // An agent whose last solved velocity was within free_tolerance x |preferred| of its
+    // (turned) preferred velocity was not held back by anyone: its lack of progress is the
+    // turn's own doing (an orbit around its goal), so it counts as progressing.
+    double free_tolerance = 0.1;
     std::uint64_t seed = 1;       // the per-agent factors (a scenario's seed)
     bool operator==(const LivenessParams&) const = default;
 };
@@ -68,6 +73,7 @@ class LivenessLayer {
         Vec2 goal = Vec2::Zero();
         bool at_goal = false;
         double remaining = 0.0;  // m to the goal
+        bool free = false;       // the last step gave it its preferred velocity (see above)
     };
 
     // Advances the layer by dt for the live agents (any order; results depend on slots only).

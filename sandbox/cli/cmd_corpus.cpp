@@ -1,6 +1,7 @@
 // sandbox corpus --out DIR [--seed S] [--count N]
 //     writes a seeded corpus of scenes nobody tuned for (engine/scenario/corpus.hpp).
-// sandbox corpus-report DIR [--methods orca,ervo,matrvo,matrvo-pre] [--jobs J] [--json]
+// sandbox corpus-report DIR [--methods orca,ervo,matrvo,matrvo-pre] [--jobs J]
+//                            [--liveness on|off] [--json]
 //     runs every scene of a corpus with every method and reports completion, exact collisions,
 //     stalled and pushed-off agents and delay ratios (docs/liveness.md).
 #include <algorithm>
@@ -45,6 +46,7 @@ struct ReportArgs {
     std::string dir;
     std::string methods = "orca,ervo,matrvo,matrvo-pre";
     int jobs = 1;
+    std::string liveness;  // "on" | "off" | "" (each scene's own)
     bool json = false;
 };
 
@@ -78,9 +80,11 @@ int report(const ReportArgs& a) {
     const auto entries = matrvo::read_corpus_index(a.dir);
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<matrvo::LoadedScenario> scenes;
-    for (const auto& e : entries)
+    for (const auto& e : entries) {
         scenes.push_back(matrvo::load_scenario(fs::path(a.dir) / e.file,
                                                fs::path(MATRVO_ASSETS_DIR) / "shapes"));
+        if (!a.liveness.empty()) scenes.back().scenario.liveness.enabled = a.liveness == "on";
+    }
 
     // Jobs = scene x method, each single-threaded; results land in their own slot.
     const std::size_t n = scenes.size() * methods.size();
@@ -222,6 +226,9 @@ matrvo::cli::Register reg([](CLI::App& app) {
         ->required();
     rep->add_option("--methods", rargs->methods, "Comma-separated methods");
     rep->add_option("--jobs", rargs->jobs, "Runs in parallel (each single-threaded)");
+    rep->add_option("--liveness", rargs->liveness,
+                    "on | off: the liveness layer for every scene (default: each scene's own)")
+        ->check(CLI::IsMember({"on", "off"}));
     rep->add_flag("--json", rargs->json, "Print one JSON document");
     rep->callback([rargs] { matrvo::cli::exit_code() = report(*rargs); });
 });

@@ -1,4 +1,5 @@
-// sandbox run SCENARIO.json [--method M] [--steps N] [--threads T] [--seed S] [--record CSV] [--json]
+// sandbox run SCENARIO.json [--method M] [--steps N] [--threads T] [--seed S] [--record CSV]
+//                          [--liveness on|off] [--json]
 // Runs the Box2D world headless and prints a summary (or one JSON document with --json).
 #include <cmath>
 #include <fstream>
@@ -27,12 +28,14 @@ struct RunArgs {
     int threads = 1;
     std::optional<std::uint64_t> seed;
     std::string record;
+    std::string liveness;  // "on" | "off" | "" (the scenario's)
     bool json = false;
 };
 
 matrvo::LoadedScenario load(const RunArgs& a) {
     matrvo::Scenario s = matrvo::parse_scenario(matrvo::read_input_file(a.scenario), a.scenario);
     if (a.seed) s.seed = *a.seed;
+    if (!a.liveness.empty()) s.liveness.enabled = a.liveness == "on";
     return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
 }
 
@@ -80,6 +83,7 @@ int run(const RunArgs& a) {
                          {"steps", st.ticks},
                          {"time", world.time()},
                          {"threads", a.threads},
+                         {"liveness_layer", sc.scenario.liveness.enabled},
                          {"reached_goal", world.agents_at_goal()},
                          {"completion_time", st.completion_time >= 0.0
                                                  ? nlohmann::json(st.completion_time)
@@ -99,7 +103,8 @@ int run(const RunArgs& a) {
     } else {
         std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"
                   << "method:            " << matrvo::method_name(method) << ", " << a.threads
-                  << " thread(s)\n"
+                  << " thread(s), liveness layer "
+                  << (sc.scenario.liveness.enabled ? "on" : "off") << "\n"
                   << "agents:            " << world.agent_count() << "\n"
                   << "steps:             " << st.ticks << " (" << world.time() << " s simulated, dt "
                   << sc.scenario.time_step << " s)\n"
@@ -141,6 +146,9 @@ matrvo::cli::Register reg([](CLI::App& app) {
     sub->add_option("--seed", args->seed, "Override the scenario's seed (generators)")
         ->check(matrvo::cli::unsigned_integer());
     sub->add_option("--record", args->record, "Write every agent's pose per tick (CSV)");
+    sub->add_option("--liveness", args->liveness,
+                    "on | off: the liveness layer (default: the scenario's params.liveness)")
+        ->check(CLI::IsMember({"on", "off"}));
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = run(*args); });
 });

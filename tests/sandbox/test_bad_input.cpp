@@ -130,6 +130,16 @@ TEST(BadInput, RunSeedAndFrames) {
     EXPECT_EQ(sandbox("run " + kScenario + " --steps 1 --seed 18446744073709551615").code, 0);
     expect_refused("run " + kScenario + " --every 0", "--every");
     expect_refused("run " + kScenario + " --every 99999999999999999999", "--every");
+    for (const std::string& v : {std::string("yes"), std::string("1"), std::string("ON")})
+        expect_refused("run " + kScenario + " --steps 1 --liveness " + v, "--liveness");
+    // The two accepted values reach the run (the scenario's own setting is overridden).
+    for (const std::string& v : {std::string("on"), std::string("off")}) {
+        const Result r = sandbox("run " + kScenario + " --steps 1 --json --liveness " + v);
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(r.out.find("\"liveness_layer\": " + std::string(v == "on" ? "true" : "false")),
+                  std::string::npos)
+            << r.out;
+    }
 }
 
 TEST(BadInput, BenchOptions) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "steer/liveness.hpp"
@@ -204,12 +205,49 @@ TEST(Liveness, TurnRightIsClockwise) {
     EXPECT_NEAR(v.y(), -1.0, 1e-15);
 }
 
+// The layer alone: an agent that stands still 10 m from its goal is stalled once the window is
+// full (3 s of samples), and its turn grows with the time stalled; the same agent marked free
+// (the last step gave it its preferred velocity) is never stalled and never turned.
+TEST(Liveness, StalledOnlyWhenHeldBack) {
+    LivenessParams p;
+    p.enabled = true;
+    for (bool free : {false, true}) {
+        LivenessLayer layer;
+        layer.reset_slot(0);
+        LivenessLayer::AgentInput in;
+        in.slot = 0;
+        in.pos = Vec2(0, 0);
+        in.has_goal = true;
+        in.goal = Vec2(10, 0);
+        in.remaining = 10.0;
+        in.free = free;
+        bool stalled = false;
+        for (int t = 0; t < 50; ++t) {  // 5 s
+            layer.update(p, std::span(&in, 1), kDt);
+            stalled = stalled || layer.status(0).stalled;
+        }
+        EXPECT_EQ(stalled, !free);
+        if (free) {
+            EXPECT_EQ(layer.status(0).turn, 0.0);
+        } else {
+            // Samples are taken every 5 ticks (the first tick past the 3/7 s period), so the
+            // 8th lands on tick 35: stalled on ticks 35..49, 1.5 s, times the agent's factor.
+            EXPECT_NEAR(layer.status(0).stall_time, 1.5, 1e-9);
+            EXPECT_NEAR(layer.status(0).turn,
+                        p.turn_rate * 1.5 * liveness_agent_factor(p.seed, 0), 1e-9);
+        }
+    }
+}
+
 TEST(Liveness, InvalidParametersThrow) {
     SimParams p;
     p.liveness.window = 0.0;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
     p = SimParams{};
     p.liveness.priority_gain = 0.5;
+    EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    p = SimParams{};
+    p.liveness.free_tolerance = 1.5;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
 }
 

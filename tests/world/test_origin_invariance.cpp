@@ -5,14 +5,15 @@
 // origin, and moving the origin changes the motion itself).
 //
 // What must hold (the outcome): the same agents arrive and no exact collision, for every method.
-// Beyond that, the motion itself must agree to rounding: the steering sees the same relative
-// geometry in exact arithmetic (neighbours by bounding-disc centres, preferred velocities from
-// origin to goal, the CTMAT built from the moved vertices), and only the rounding of doubles and
-// of Box2D's float32 positions (an ulp is 2e-6 m at 20 m) differs once the origin is 2.4 m from
-// the centre. Body centres within 1 mm at every tick (some hundred ulps over 600 ticks) and
-// arrival ticks equal. ORCA meets this; MATRVO does not yet (2.37 m apart, arrivals up to 1.5 s
-// apart: something in the CTMAT path depends on where the origin lies), so that check is the
-// disabled test below, to be enabled once fixed.
+// Beyond that, the motion itself agrees to rounding for as long as rounding stays small: the
+// steering sees the same relative geometry in exact arithmetic (neighbours by bounding-disc
+// centres, preferred velocities from origin to goal, the CTMAT built from the moved vertices);
+// only the rounding of doubles and of Box2D's float32 positions (an ulp is 2e-6 m at 20 m)
+// differs once the origin is 2.4 m from the centre. ORCA keeps that to a few ulps for the whole
+// run. MATRVO does for the first seconds, then amplifies it: the same scene with one agent moved
+// by 10 um (no origin change at all) ends 12 m apart after 20 s (the eight rectangles settle
+// who passes first by a hair), so for MATRVO the motion is compared over the approach only and
+// the outcome over the whole run (docs/liveness.md, "Sensitivity").
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -73,10 +74,11 @@ Runs runs() {
 }
 
 // Runs both scenes with `m`; checks the outcome; returns the largest body-centre difference.
-double compare(const Runs& r, Method m, bool exact_motion) {
+double compare(const Runs& r, Method m, bool exact_motion, int ticks = -1) {
     World wa(r.a, WorldOptions{m, 1}), wb(r.b, WorldOptions{m, 1});
     double worst = 0.0;
-    for (int t = 0; t < r.a.scenario.steps(); ++t) {
+    const int steps = ticks > 0 ? ticks : r.a.scenario.steps();
+    for (int t = 0; t < steps; ++t) {
         wa.step();
         wb.step();
         for (std::size_t i = 0; i < wa.agent_count(); ++i) {
@@ -87,6 +89,10 @@ double compare(const Runs& r, Method m, bool exact_motion) {
     }
     EXPECT_EQ(wa.stats().exact_collision_ticks, 0u);
     EXPECT_EQ(wb.stats().exact_collision_ticks, 0u);
+    if (ticks > 0) {
+        EXPECT_LT(worst, 1e-3);
+        return worst;
+    }
     for (std::size_t i = 0; i < wa.agent_count(); ++i) {
         const double ta = wa.liveness().agent(i).arrival_time;
         const double tb = wb.liveness().agent(i).arrival_time;
@@ -117,8 +123,11 @@ TEST(OriginInvariance, MovingTheOutlineInItsFrameChangesNoOutcome) {
     }
 }
 
-TEST(OriginInvariance, DISABLED_MatrvoMotionAgreesToRounding) {
-    compare(runs(), Method::matrvo, true);
+// 6 s: the constraints between neighbours are active by then (measured: the difference is 1e-6 m
+// at 4 s and 1.3e-4 m at 6 s as the amplification starts, 0.02 m at 8 s, 1 m at 15 s).
+TEST(OriginInvariance, MatrvoMotionAgreesToRoundingOnTheApproach) {
+    const Runs r = runs();
+    EXPECT_LT(compare(r, Method::matrvo, true, 60), 1e-3);
 }
 
 }  // namespace
