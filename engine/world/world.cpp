@@ -172,9 +172,20 @@ Pose World::pose(std::size_t i) const {
     return Pose{Vec2(p.x, p.y), body->GetAngle()};
 }
 
+// The velocity of the agent's origin (its position), which is what the steering reasons about.
+// Box2D's linear velocity is the centre of mass's; over the last step (centre += v_c dt,
+// angle += w dt) the origin moved by v_c dt minus the centre's swing about it, so its velocity
+// over that step is v_c - swing / dt: the commanded velocity when nothing touched the body.
 Vec2 World::velocity(std::size_t i) const {
-    const b2Vec2 v = static_cast<const b2Body*>(agents_[i].body)->GetLinearVelocity();
-    return Vec2(v.x, v.y);
+    const auto* body = static_cast<const b2Body*>(agents_[i].body);
+    const b2Vec2 vc = body->GetLinearVelocity();
+    const b2Vec2 lc = body->GetLocalCenter();
+    const double dt = scenario_.time_step;
+    const double angle = body->GetAngle(), before = angle - body->GetAngularVelocity() * dt;
+    const Vec2 local_centre(lc.x, lc.y);
+    const Vec2 swing = rotate(local_centre, std::cos(angle), std::sin(angle)) -
+                       rotate(local_centre, std::cos(before), std::sin(before));
+    return Vec2(vc.x, vc.y) - swing / dt;
 }
 
 bool World::at_goal(std::size_t i) const {
@@ -207,11 +218,21 @@ void World::step() {
     // 2. Steering: every new velocity from the same previous state.
     sim_->compute_velocities(dt);
     // 3. Velocities (and the turn that reaches the new heading in one step) onto the bodies.
+    //    The steering's velocity is the origin's; Box2D moves the centre of mass and turns the
+    //    body about it. So the centre gets v plus the displacement that turning about the origin
+    //    gives it over the step, and the origin ends at origin + v dt exactly as Box2D
+    //    integrates (centre += v_c dt, angle += w dt), whatever the origin's offset.
     for (std::size_t i = 0; i < agents_.size(); ++i) {
         auto* body = static_cast<b2Body*>(agents_[i].body);
         const Vec2 v = sim_->new_velocity(agents_[i].id);
-        const double turn = wrap_angle(sim_->new_heading(agents_[i].id) - body->GetAngle());
-        body->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+        const double angle = body->GetAngle();
+        const double turn = wrap_angle(sim_->new_heading(agents_[i].id) - angle);
+        const b2Vec2 lc = body->GetLocalCenter();
+        const Vec2 local_centre(lc.x, lc.y);
+        const Vec2 swing = rotate(local_centre, std::cos(angle + turn), std::sin(angle + turn)) -
+                           rotate(local_centre, std::cos(angle), std::sin(angle));
+        const Vec2 vc = v + swing / dt;
+        body->SetLinearVelocity(b2Vec2(static_cast<float>(vc.x()), static_cast<float>(vc.y())));
         body->SetAngularVelocity(static_cast<float>(turn / dt));
     }
     // 4. Physics resolves real contacts.

@@ -54,6 +54,40 @@ TEST(World, BodiesStartAtTheScenarioPoses) {
     EXPECT_TRUE(w.colliding_pairs().empty());
 }
 
+// The steering's velocity and heading are those of the agent's origin; Box2D moves the centre of
+// mass. A 10 x 2 m plank given from its corner (centre of mass 5.1 m from the origin) turning
+// from east to north at up to 1 rad/s: each tick the origin moves by the commanded velocity x dt
+// and the heading becomes the commanded one. Were the commanded velocity put on the centre of
+// mass, the origin would swing by w x 5.1 m x dt, up to 0.5 m a tick.
+TEST(World, TheOriginMovesAtTheSteeringVelocityWhileTheBodyTurns) {
+    const fs::path dir = tmp_dir();
+    std::ofstream(dir / "shapes" / "plank_corner.json")
+        << R"({"name": "plank_corner", "vertices": [[0, 0], [10, 0], [10, 2], [0, 2]]})";
+    std::ofstream(dir / "plank.json") << R"({"name": "plank", "shapes_dir": "shapes",
+        "duration": 10, "agent_defaults": {"heading_policy": "velocity", "max_turn_rate": 1.0,
+        "max_speed": 2.0, "pref_speed": 1.5},
+        "agents": [{"shape": "plank_corner", "position": [0, 0], "heading": 0, "goal": [0, 30]}]})";
+    const LoadedScenario sc = load_scenario(dir / "plank.json", kShapes);
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    const double dt = w.time_step();
+    double max_turn = 0.0;
+    for (int t = 0; t < 60; ++t) {
+        const Pose before = w.pose(0);
+        w.step();
+        const Pose after = w.pose(0);
+        const Vec2 v = w.simulation().new_velocity(w.agent_id(0));
+        const double heading = w.simulation().new_heading(w.agent_id(0));
+        // float32 body state: 1e-5 m and 1e-5 rad at these magnitudes.
+        EXPECT_NEAR((after.position - (before.position + v * dt)).norm(), 0.0, 1e-4) << "tick " << t;
+        EXPECT_NEAR(std::remainder(after.angle - heading, 2 * M_PI), 0.0, 1e-4) << "tick " << t;
+        // The reported velocity is the origin's too (over the step; nothing touched the body).
+        EXPECT_NEAR((w.velocity(0) - v).norm(), 0.0, 1e-3) << "tick " << t;
+        max_turn = std::max(max_turn, std::abs(std::remainder(after.angle - before.angle, 2 * M_PI)));
+    }
+    EXPECT_GT(max_turn, 0.05);  // the body did turn at speed (0.1 rad a tick at most)
+    EXPECT_GT(w.pose(0).angle, 1.0);  // most of the way from east to north
+}
+
 // Records a run to CSV and returns the file's hash.
 std::uint64_t recorded_hash(const LoadedScenario& sc, Method m, int threads, int steps,
                             const std::string& name) {
