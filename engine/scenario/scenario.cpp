@@ -414,7 +414,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
                                        "liveness_window", "liveness_stall_distance",
                                        "liveness_turn_rate", "liveness_max_turn",
                                        "liveness_priority_gain", "liveness_park_gain",
-                                       "liveness_free_tolerance"});
+                                       "liveness_free_tolerance", "liveness_near_goal"});
         using namespace limits;
         s.tau = r.positive(p, "tau", "/params", s.tau, kMaxHorizon, "s");
         s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle, kMaxHorizon, "s");
@@ -445,6 +445,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
         l.free_tolerance =
             r.at_least(p, "liveness_free_tolerance", "/params", 0.0, 1.0, l.free_tolerance);
+        l.near_goal = r.at_least(p, "liveness_near_goal", "/params", 0.0, 100.0, l.near_goal);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned()) r.fail("/seed", "expected a non-negative integer");
@@ -522,7 +523,8 @@ std::string scenario_to_json(const Scenario& s) {
                    {"liveness_max_turn", s.liveness.max_turn},
                    {"liveness_priority_gain", s.liveness.priority_gain},
                    {"liveness_park_gain", s.liveness.park_gain},
-                   {"liveness_free_tolerance", s.liveness.free_tolerance}};
+                   {"liveness_free_tolerance", s.liveness.free_tolerance},
+                   {"liveness_near_goal", s.liveness.near_goal}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;

@@ -20,6 +20,8 @@ void check_liveness_params(const LivenessParams& p) {
     need(std::isfinite(p.park_gain) && p.park_gain >= 1, "park_gain must be >= 1");
     need(std::isfinite(p.free_tolerance) && p.free_tolerance >= 0 && p.free_tolerance <= 1,
          "free_tolerance must be in [0, 1]");
+    need(std::isfinite(p.near_goal) && p.near_goal >= 0 && p.near_goal <= 100,
+         "near_goal must be in [0, 100]");
 }
 
 double liveness_agent_factor(std::uint64_t seed, std::uint32_t slot) {
@@ -74,8 +76,13 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
             !st.parked && !in.free && m.count == kSamples && progress < p.stall_distance;
         st.stall_time = st.stalled ? st.stall_time + dt : std::max(0.0, st.stall_time - dt);
         if (st.parked) st.stall_time = 0.0;
-        st.turn = std::min(p.max_turn,
-                           p.turn_rate * st.stall_time * liveness_agent_factor(p.seed, in.slot));
+        // No wind-up: the stall time stops growing once the turn is at max_turn, so that the
+        // help fades out as fast as it came once the agent gets going.
+        const double rate = p.turn_rate * liveness_agent_factor(p.seed, in.slot);
+        if (rate > 0.0) st.stall_time = std::min(st.stall_time, p.max_turn / rate);
+        st.turn = std::min(p.max_turn, rate * st.stall_time);
+        const double near = p.near_goal * in.size;
+        if (in.remaining < near) st.turn *= in.remaining / near;
         st.weight = st.parked ? p.park_gain : 1.0;
         if (st.stall_time > 0.0) {
             order_.push_back(in.slot);

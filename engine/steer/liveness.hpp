@@ -30,9 +30,9 @@
 namespace matrvo {
 
 struct LivenessParams {
-    // Off by default until it is measured on every shipped scene (docs/liveness_layer.md);
+    // On by default (measured on the shipped scenes and two corpora: docs/liveness_layer.md);
     // off gives the plain methods bit for bit (sidestep and back-off still apply).
-    bool enabled = false;
+    bool enabled = true;
     double window = 3.0;          // s, the stall window
     double stall_distance = 0.3;  // m: less progress to the goal over the window is a stall
     double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference
@@ -43,6 +43,9 @@ struct LivenessParams {
     // (turned) preferred velocity was not held back by anyone: its lack of progress is the
     // turn's own doing (an orbit around its goal), so it counts as progressing.
     double free_tolerance = 0.1;
+    // Within near_goal x size of its goal the turn shrinks in proportion to the distance left:
+    // a turned agent beside its goal orbits it instead of reaching it.
+    double near_goal = 4.0;
     std::uint64_t seed = 1;       // the per-agent factors (a scenario's seed)
     bool operator==(const LivenessParams&) const = default;
 };
@@ -74,6 +77,7 @@ class LivenessLayer {
         bool at_goal = false;
         double remaining = 0.0;  // m to the goal
         bool free = false;       // the last step gave it its preferred velocity (see above)
+        double size = 0.0;       // m, radius of the disc containing the body (near_goal)
     };
 
     // Advances the layer by dt for the live agents (any order; results depend on slots only).

@@ -278,6 +278,7 @@ struct Simulation::Impl {
             in.goal = in.has_goal ? *s.def.goal : s.pos;
             in.remaining = (in.goal - s.pos).norm();
             in.at_goal = in.has_goal && in.remaining <= s.def.goal_radius;
+            in.size = kinds[s.kind].bound.r;
             // s.pref and s.new_vel are still the last step's.
             in.free = s.computed && (s.new_vel - s.pref).norm() <=
                                         params.liveness.free_tolerance * s.pref.norm();

@@ -239,6 +239,47 @@ TEST(Liveness, StalledOnlyWhenHeldBack) {
     }
 }
 
+// No wind-up: after 20 s held back the stall time is the time the turn took to reach max_turn,
+// so once free the turn is gone after that same time, not after another 20 s.
+TEST(Liveness, TheTurnFadesAsFastAsItCame) {
+    LivenessParams p;
+    LivenessLayer layer;
+    layer.reset_slot(0);
+    LivenessLayer::AgentInput in;
+    in.has_goal = true;
+    in.goal = Vec2(10, 0);
+    in.remaining = 10.0;
+    for (int t = 0; t < 200; ++t) layer.update(p, std::span(&in, 1), kDt);
+    const double rate = p.turn_rate * liveness_agent_factor(p.seed, 0);
+    EXPECT_NEAR(layer.status(0).stall_time, p.max_turn / rate, 1e-9);
+    EXPECT_NEAR(layer.status(0).turn, p.max_turn, 1e-9);
+    in.free = true;
+    const int ticks = static_cast<int>(std::ceil(p.max_turn / rate / kDt));
+    for (int t = 0; t < ticks; ++t) layer.update(p, std::span(&in, 1), kDt);
+    EXPECT_EQ(layer.status(0).turn, 0.0);
+}
+
+// Within near_goal x size of the goal the turn is scaled by distance / (near_goal x size):
+// 1 m from the goal with a 0.5 m body and near_goal 4, half the turn it would have far away.
+TEST(Liveness, TheTurnShrinksBesideTheGoal) {
+    LivenessParams p;
+    auto turn_at = [&](double remaining) {
+        LivenessLayer layer;
+        layer.reset_slot(0);
+        LivenessLayer::AgentInput in;
+        in.has_goal = true;
+        in.goal = Vec2(remaining, 0);
+        in.remaining = remaining;
+        in.size = 0.5;
+        for (int t = 0; t < 60; ++t) layer.update(p, std::span(&in, 1), kDt);
+        return layer.status(0).turn;
+    };
+    const double far = turn_at(10.0);
+    EXPECT_GT(far, 0.0);
+    EXPECT_NEAR(turn_at(1.0), 0.5 * far, 1e-12);
+    EXPECT_EQ(turn_at(2.0), far);  // at near_goal x size exactly, the full turn
+}
+
 TEST(Liveness, InvalidParametersThrow) {
     SimParams p;
     p.liveness.window = 0.0;
@@ -248,6 +289,9 @@ TEST(Liveness, InvalidParametersThrow) {
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
     p = SimParams{};
     p.liveness.free_tolerance = 1.5;
+    EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    p = SimParams{};
+    p.liveness.near_goal = -1.0;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
 }
 

@@ -42,6 +42,9 @@ Scenario ring_of(const std::string& shape, const Vec2& d) {
     s.agent_defaults.max_speed = 2.0;
     s.agent_defaults.pref_speed = 1.5;
     s.agent_defaults.goal_radius = 0.5;
+    // The steering geometry is under test, without the liveness layer: its stall test is a
+    // threshold, and a difference of one ulp can flip a decision and with it the run.
+    s.liveness.enabled = false;
     constexpr int n = 8;
     for (int k = 0; k < n; ++k) {
         const double a = 2.0 * M_PI * k / n;

@@ -150,6 +150,10 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                  "expected true or false");
     expect_error(with_agents(kAgent0, R"("params": {"liveness_priority_gain": 0.5}, )"),
                  "/params/liveness_priority_gain", "out of range");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_free_tolerance": 1.5}, )"),
+                 "/params/liveness_free_tolerance", "out of range");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_near_goal": -1}, )"),
+                 "/params/liveness_near_goal", "out of range");
     expect_error(with_agents(kAgent0, R"("params": {"liveness_max_turn": 4}, )"),
                  "/params/liveness_max_turn", "out of range");
     expect_error(with_agents(kAgent0, R"("params": {"liveness_window": 0}, )"),
@@ -160,11 +164,15 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
 
 TEST(Scenario, LivenessParamsRoundTrip) {
     const std::string body = with_agents(
-        kAgent0, R"("params": {"liveness": true, "liveness_window": 2, "liveness_park_gain": 5}, )");
+        kAgent0, R"("params": {"liveness": false, "liveness_window": 2, "liveness_park_gain": 5,
+            "liveness_near_goal": 0, "liveness_free_tolerance": 0.25}, )");
     const LoadedScenario sc = load_scenario(write("live.json", body), kShapes);
-    EXPECT_TRUE(sc.scenario.liveness.enabled);
+    EXPECT_TRUE(LivenessParams{}.enabled);  // on unless a scenario says otherwise
+    EXPECT_FALSE(sc.scenario.liveness.enabled);
     EXPECT_EQ(sc.scenario.liveness.window, 2.0);
     EXPECT_EQ(sc.scenario.liveness.park_gain, 5.0);
+    EXPECT_EQ(sc.scenario.liveness.near_goal, 0.0);
+    EXPECT_EQ(sc.scenario.liveness.free_tolerance, 0.25);
     const fs::path saved = tmp_dir() / "live_saved.json";
     save_scenario(sc.scenario, saved);
     EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
