@@ -16,8 +16,8 @@
 //     from the seed and the agent's slot (never from a global generator);
 //   - stalled agents are ordered by remaining distance, then slot: the farther from its goal,
 //     the larger its responsibility weight (up to priority_gain times its own);
-//   - an agent at its goal (parked) takes park_gain times its weight: it clears the way and, its
-//     goal unchanged, is steered back to it when pushed off.
+//   - an agent at its goal (parked) takes park_gain times its weight (1 by default: measured, a
+//     parked agent that yields more is pushed off its goal and others' in turn).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -38,7 +38,7 @@ struct LivenessParams {
     double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference
     double max_turn = 1.3;        // rad, the largest turn
     double priority_gain = 4.0;   // weight factor of the last stalled agent in the order (>= 1)
-    double park_gain = 20.0;      // weight factor of an agent at its goal (>= 1)
+    double park_gain = 1.0;       // weight factor of an agent at its goal (>= 1; 1: none)
     // An agent whose last solved velocity was within free_tolerance x |preferred| of its
     // (turned) preferred velocity was not held back by anyone: its lack of progress is the
     // turn's own doing (an orbit around its goal), so it counts as progressing.
