@@ -37,7 +37,7 @@ struct LivenessParams {
     double stall_distance = 0.3;  // m: less progress to the goal over the window is a stall
     double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference
     double max_turn = 1.3;        // rad, the largest turn
-    double priority_gain = 4.0;   // weight factor of the last stalled agent in the order (>= 1)
+    double priority_gain = 1.0;   // weight factor of the last stalled agent (>= 1; 1: none)
     double park_gain = 1.0;       // weight factor of an agent at its goal (>= 1; 1: none)
     // An agent whose last solved velocity was within free_tolerance x |preferred| of its
     // (turned) preferred velocity was not held back by anyone: its lack of progress is the
