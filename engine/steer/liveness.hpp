@@ -15,7 +15,7 @@
 //     time stalled (a side convention every agent shares), scaled by a per-agent factor drawn
 //     from the seed and the agent's slot (never from a global generator);
 //   - stalled agents are ordered by remaining distance, then slot: the farther from its goal,
-//     the larger its responsibility weight (up to priority_gain times its own);
+//     the larger its responsibility weight (up to priority_gain times its own; 1 by default);
 //   - an agent at its goal (parked) takes park_gain times its weight (1 by default: measured, a
 //     parked agent that yields more is pushed off its goal and others' in turn).
 #include <array>

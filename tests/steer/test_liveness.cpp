@@ -85,7 +85,10 @@ TEST(Liveness, SymmetricRingJamsWithoutTheLayerAndCompletesWithIt) {
 // same state with the layer off and every responsibility set to the weight the layer used: the
 // lines must be identical, bit for bit (the layer changes weights and preferences only).
 TEST(Liveness, HalfPlanesAreThoseOfTheEffectiveWeights) {
-    Simulation sim(params_with(Method::matrvo, true));
+    SimParams p = params_with(Method::matrvo, true);
+    p.liveness.priority_gain = 4.0;  // the weights are opt-in (1 by default)
+    p.liveness.park_gain = 20.0;
+    Simulation sim(p);
     const auto ids = add_ring(sim, "sedan", 6, 8.0);
     bool weighted = false;
     for (int t = 0; t < 400 && !weighted; ++t) {
@@ -154,9 +157,13 @@ TEST(Liveness, DeterministicForAnyThreadCount) {
 }
 
 // A sedan parked on its goal across the path of another: the layer marks it parked, the other
-// passes, both end at their goals without an overlap.
+// passes, both end at their goals without an overlap. With park_gain 20 (opt-in) the parked one
+// takes most of the avoidance and stays within 2 m of its goal; with the default (1) it takes
+// half, like anyone, and moves further out of the way before coming back.
 TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
-    Simulation sim(params_with(Method::matrvo, true));
+    SimParams p = params_with(Method::matrvo, true);
+    p.liveness.park_gain = 20.0;
+    Simulation sim(p);
     AgentDef d;
     d.shape = test::shape("sedan");
     d.max_speed = 3.0;
