@@ -72,8 +72,7 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         st.parked = !in.has_goal || in.at_goal;
         // Progress measured against the current goal, so that a new waypoint is no jump.
         const double progress = (in.goal - oldest).norm() - in.remaining;
-        st.stalled =
-            !st.parked && !in.free && m.count == kSamples && progress < p.stall_distance;
+        st.stalled = !st.parked && !in.free && m.count == kSamples && progress < p.stall_distance;
         st.stall_time = st.stalled ? st.stall_time + dt : std::max(0.0, st.stall_time - dt);
         if (st.parked) st.stall_time = 0.0;
         // No wind-up: the stall time stops growing once the turn is at max_turn, so that the

@@ -46,7 +46,7 @@ struct LivenessParams {
     // Within near_goal x size of its goal the turn shrinks in proportion to the distance left:
     // a turned agent beside its goal orbits it instead of reaching it.
     double near_goal = 4.0;
-    std::uint64_t seed = 1;       // the per-agent factors (a scenario's seed)
+    std::uint64_t seed = 1;  // the per-agent factors (a scenario's seed)
     bool operator==(const LivenessParams&) const = default;
 };
 

@@ -93,7 +93,8 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
 
     std::map<std::string, std::shared_ptr<const std::vector<Polygon>>> pieces;
     for (const auto& [name, model] : sc.shapes)
-        pieces[name] = std::make_shared<const std::vector<Polygon>>(convex_decomposition(model->outline));
+        pieces[name] =
+            std::make_shared<const std::vector<Polygon>>(convex_decomposition(model->outline));
 
     for (const ScenarioAgent& a : sc.agents) {
         Agent ag;
@@ -110,9 +111,9 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
         bd.linearDamping = 0.0f;
         bd.angularDamping = 0.0f;
         b2Body* body = b2_->world.CreateBody(&bd);
-        const double density =
-            ag.shape->mass > 0.0 && ag.shape->area > 0.0 ? ag.shape->mass / ag.shape->area
-                                                         : kDefaultDensity;
+        const double density = ag.shape->mass > 0.0 && ag.shape->area > 0.0
+                                   ? ag.shape->mass / ag.shape->area
+                                   : kDefaultDensity;
         add_fixtures(body, *ag.local, density);
         ag.body = body;
         reach_.push_back(ag.shape->disc.r + ag.shape->disc.c.norm());
@@ -164,7 +165,9 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
 
 World::~World() = default;
 
-double World::time() const { return stats_.ticks * scenario_.time_step; }
+double World::time() const {
+    return stats_.ticks * scenario_.time_step;
+}
 
 Pose World::pose(std::size_t i) const {
     const auto* body = static_cast<const b2Body*>(agents_[i].body);
@@ -262,9 +265,8 @@ void World::update_steering_goals() {
         const Vec2 pos = pose(i).position;
         if (a.next_via < a.via.size() && (pos - a.via[a.next_via]).norm() <= scenario_.via_radius)
             ++a.next_via;
-        std::optional<Vec2> target = a.next_via < a.via.size()
-                                         ? std::optional<Vec2>(a.via[a.next_via])
-                                         : a.goal;
+        std::optional<Vec2> target =
+            a.next_via < a.via.size() ? std::optional<Vec2>(a.via[a.next_via]) : a.goal;
         if (target && a.planner) target = a.planner->next(pos, *target, route_scratch_);
         sim_->set_goal(a.id, target);
     }
@@ -274,14 +276,17 @@ void World::count_contacts() {
     broad_.pairs(centres_, reach_, 0.0, near_);
     colliding_.clear();
     for (const auto& [i, j] : near_)
-        if (outlines_overlap(placed_[static_cast<std::size_t>(i)], placed_[static_cast<std::size_t>(j)]))
+        if (outlines_overlap(placed_[static_cast<std::size_t>(i)],
+                             placed_[static_cast<std::size_t>(j)]))
             colliding_.emplace_back(i, j);
     stats_.exact_collision_ticks += colliding_.size();
     for (const auto& pr : colliding_) stats_.exact_collision_pairs.insert(pr);
     for (std::size_t i = 0; i < agents_.size(); ++i)
         for (std::size_t k = 0; k < obstacle_pieces_.size(); ++k) {
-            if ((centres_[i] - obstacle_centre_[k]).norm() > reach_[i] + obstacle_reach_[k]) continue;
-            if (outlines_overlap(placed_[i], obstacle_pieces_[k])) ++stats_.obstacle_collision_ticks;
+            if ((centres_[i] - obstacle_centre_[k]).norm() > reach_[i] + obstacle_reach_[k])
+                continue;
+            if (outlines_overlap(placed_[i], obstacle_pieces_[k]))
+                ++stats_.obstacle_collision_ticks;
         }
     // Box2D's own notion of touching (within the skin), reported for comparison only.
     std::size_t touching = 0;

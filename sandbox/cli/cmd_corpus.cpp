@@ -97,8 +97,9 @@ int report(const ReportArgs& a) {
             const std::size_t d = ++done;
             const auto& o = out[j];
             std::lock_guard<std::mutex> lock(print);  // one line per finished run, as they end
-            std::fprintf(stderr, "%zu/%zu %s %s: %zu/%zu arrived, %zu pair-ticks, %zu stalled, "
-                                 "%zu pushed off, %.1f s\n",
+            std::fprintf(stderr,
+                         "%zu/%zu %s %s: %zu/%zu arrived, %zu pair-ticks, %zu stalled, "
+                         "%zu pushed off, %.1f s\n",
                          d, n, entries[j / methods.size()].file.c_str(),
                          std::string(matrvo::method_name(methods[j % methods.size()])).c_str(),
                          o.liveness.arrived, o.liveness.agents, o.exact_collision_ticks,

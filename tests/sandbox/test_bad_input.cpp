@@ -3,8 +3,8 @@
 // exits with 2 and a message naming the path or the option, before any work is done.
 #include <gtest/gtest.h>
 
-#include "sandbox/shell_command.hpp"
 #include <sys/stat.h>
+#include "sandbox/shell_command.hpp"
 
 #include <array>
 #include <cstdio>

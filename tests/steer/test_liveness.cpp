@@ -188,7 +188,7 @@ TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
         overlaps += overlapping_pairs(sim, ids);
     }
     EXPECT_TRUE(parked_seen);
-    EXPECT_LE(farthest, 2.0);  // it stays near its goal
+    EXPECT_LE(farthest, 2.0);               // it stays near its goal
     EXPECT_TRUE(sim.reached_goal(parked));  // and came back
     EXPECT_TRUE(sim.reached_goal(mover));
     EXPECT_EQ(overlaps, 0u);
@@ -240,8 +240,8 @@ TEST(Liveness, StalledOnlyWhenHeldBack) {
             // Samples are taken every 5 ticks (the first tick past the 3/7 s period), so the
             // 8th lands on tick 35: stalled on ticks 35..49, 1.5 s, times the agent's factor.
             EXPECT_NEAR(layer.status(0).stall_time, 1.5, 1e-9);
-            EXPECT_NEAR(layer.status(0).turn,
-                        p.turn_rate * 1.5 * liveness_agent_factor(p.seed, 0), 1e-9);
+            EXPECT_NEAR(layer.status(0).turn, p.turn_rate * 1.5 * liveness_agent_factor(p.seed, 0),
+                        1e-9);
         }
     }
 }

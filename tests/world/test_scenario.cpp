@@ -109,7 +109,8 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                  "/agents/0/max_speed", "must be > 0");
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "heading_policy": "x"})"),
                  "/agents/0/heading_policy", "unknown heading policy");
-    const std::string wall = R"("obstacles": [{"vertices": [[10, -5], [12, -5], [12, 5], [10, 5]]}], )";
+    const std::string wall =
+        R"("obstacles": [{"vertices": [[10, -5], [12, -5], [12, 5], [10, 5]]}], )";
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [11, 0]})", wall),
                  "/agents/0/goal", "goal inside obstacle 0");
     expect_error(with_agents(R"({"shape": "sedan", "position": [9, 0], "goal": [0, 0]})", wall),
@@ -128,7 +129,8 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
                    "radius": 3}]})",
                  "/generators/0 (agent 1)/position", "overlaps /generators/0 (agent 0)");
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [20, 0],
-                                 "via": [[5, 0], [11, 1]]})", wall),
+                                 "via": [[5, 0], [11, 1]]})",
+                             wall),
                  "/agents/0/via/1", "waypoint inside obstacle 0");
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "via": [[5, 0]]})"),
                  "/agents/0/via", "waypoints need a goal");
@@ -179,7 +181,8 @@ TEST(Scenario, LivenessParamsRoundTrip) {
 }
 
 TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
-    const std::string body = R"({"name": "t", "params": {"ctmat_margin": 0.25, "ctmat_margin_time": 0.5, "horizon_backoff": 1,
+    const std::string body =
+        R"({"name": "t", "params": {"ctmat_margin": 0.25, "ctmat_margin_time": 0.5, "horizon_backoff": 1,
         "via_radius": 2.5},
         "agents": [{"shape": "sedan", "position": [0, 0], "goal": [40, 0], "via": [[10, 5], [20, -5]]}],
         "generators": [{"type": "lattice", "shapes": ["pedestrian"], "rows": 1, "cols": 2,
@@ -256,7 +259,8 @@ TEST(Generators, RingIsAntipodal) {
     g.count = 12;
     g.center = Vec2(1, 2);
     g.radius = 30;
-    const auto agents = expand_generator(g, AgentParams{}, shapes_for({"sedan", "bus"}), 1, "f", "/g");
+    const auto agents =
+        expand_generator(g, AgentParams{}, shapes_for({"sedan", "bus"}), 1, "f", "/g");
     ASSERT_EQ(agents.size(), 12u);
     for (std::size_t k = 0; k < agents.size(); ++k) {
         EXPECT_NEAR((agents[k].position - g.center).norm(), 30.0, 1e-12);
@@ -275,7 +279,8 @@ TEST(Generators, TwoStreamsEndPastTheCrossing) {
     g.spacing = 2.0;
     g.offset = 10.0;
     g.rows = 4;
-    const auto agents = expand_generator(g, AgentParams{}, shapes_for({"pedestrian"}), 1, "f", "/g");
+    const auto agents =
+        expand_generator(g, AgentParams{}, shapes_for({"pedestrian"}), 1, "f", "/g");
     ASSERT_EQ(agents.size(), 40u);
     for (std::size_t k = 0; k < 20; ++k) {  // stream 1 moves +x from x <= -offset to x >= offset
         EXPECT_LE(agents[k].position.x(), -10.0 + 1e-12);

@@ -32,8 +32,12 @@ Outcome run(const std::string& name, Method m, int threads = 2) {
     World w(sc, WorldOptions{m, threads});
     const int steps = sc.scenario.steps();
     for (int t = 0; t < steps && w.agents_at_goal() < w.agent_count(); ++t) w.step();
-    return Outcome{w.agent_count(), w.agents_at_goal(), w.stats().exact_collision_ticks,
-                   w.stats().obstacle_collision_ticks, w.tick(), w.pose(0).position.x(),
+    return Outcome{w.agent_count(),
+                   w.agents_at_goal(),
+                   w.stats().exact_collision_ticks,
+                   w.stats().obstacle_collision_ticks,
+                   w.tick(),
+                   w.pose(0).position.x(),
                    w.agent_count() > 1 ? w.pose(1).position.x() : 0.0};
 }
 

@@ -34,7 +34,10 @@ std::string slurp(const fs::path& p) {
 
 std::uint64_t fnv(const std::string& s) {
     std::uint64_t h = 0xcbf29ce484222325ull;
-    for (unsigned char c : s) { h ^= c; h *= 0x100000001b3ull; }
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 0x100000001b3ull;
+    }
     return h;
 }
 
@@ -48,7 +51,8 @@ TEST(World, BodiesStartAtTheScenarioPoses) {
         // The exact pieces cover the outline's area.
         double area = 0.0;
         for (const Polygon& p : w.local_pieces(i))
-            for (std::size_t k = 0; k < p.size(); ++k) area += 0.5 * cross(p[k], p[(k + 1) % p.size()]);
+            for (std::size_t k = 0; k < p.size(); ++k)
+                area += 0.5 * cross(p[k], p[(k + 1) % p.size()]);
         EXPECT_NEAR(area, w.shape(i).area, 1e-9 * w.shape(i).area);
     }
     EXPECT_TRUE(w.colliding_pairs().empty());
@@ -78,13 +82,15 @@ TEST(World, TheOriginMovesAtTheSteeringVelocityWhileTheBodyTurns) {
         const Vec2 v = w.simulation().new_velocity(w.agent_id(0));
         const double heading = w.simulation().new_heading(w.agent_id(0));
         // float32 body state: 1e-5 m and 1e-5 rad at these magnitudes.
-        EXPECT_NEAR((after.position - (before.position + v * dt)).norm(), 0.0, 1e-4) << "tick " << t;
+        EXPECT_NEAR((after.position - (before.position + v * dt)).norm(), 0.0, 1e-4)
+            << "tick " << t;
         EXPECT_NEAR(std::remainder(after.angle - heading, 2 * M_PI), 0.0, 1e-4) << "tick " << t;
         // The reported velocity is the origin's too (over the step; nothing touched the body).
         EXPECT_NEAR((w.velocity(0) - v).norm(), 0.0, 1e-3) << "tick " << t;
-        max_turn = std::max(max_turn, std::abs(std::remainder(after.angle - before.angle, 2 * M_PI)));
+        max_turn =
+            std::max(max_turn, std::abs(std::remainder(after.angle - before.angle, 2 * M_PI)));
     }
-    EXPECT_GT(max_turn, 0.05);  // the body did turn at speed (0.1 rad a tick at most)
+    EXPECT_GT(max_turn, 0.05);        // the body did turn at speed (0.1 rad a tick at most)
     EXPECT_GT(w.pose(0).angle, 1.0);  // most of the way from east to north
 }
 
@@ -157,7 +163,7 @@ TEST(Audit, ThinAgentsSideBySideKnownAnswer) {
     EXPECT_GT(disc.predicted, 0u);
     EXPECT_EQ(disc.false_positives, disc.predicted);  // every disc prediction is false
     EXPECT_DOUBLE_EQ(disc.fp_ratio(), 1.0);
-    EXPECT_GT(disc.overlaps, 0u);                     // the discs even overlap while passing
+    EXPECT_GT(disc.overlaps, 0u);  // the discs even overlap while passing
     EXPECT_EQ(exact.predicted, 0u);
     EXPECT_EQ(ctmat.predicted, 0u);
     EXPECT_EQ(ctmat.false_negatives, 0u);
@@ -175,7 +181,8 @@ TEST(Audit, ProxiesNeverMissAnExactPrediction) {
             EXPECT_EQ(c.false_negatives, 0u) << method_name(m) << " " << representation_name(rep);
         }
         // Not vacuous: the ring does bring pairs within tau of an exact collision.
-        EXPECT_GT(r.counts[static_cast<int>(Representation::exact)].predicted, 0u) << method_name(m);
+        EXPECT_GT(r.counts[static_cast<int>(Representation::exact)].predicted, 0u)
+            << method_name(m);
     }
 }
 
