@@ -185,10 +185,7 @@ Vec2 World::velocity(std::size_t i) const {
     const b2Vec2 lc = body->GetLocalCenter();
     const double dt = scenario_.time_step;
     const double angle = body->GetAngle(), before = angle - body->GetAngularVelocity() * dt;
-    const Vec2 local_centre(lc.x, lc.y);
-    const Vec2 swing = rotate(local_centre, std::cos(angle), std::sin(angle)) -
-                       rotate(local_centre, std::cos(before), std::sin(before));
-    return Vec2(vc.x, vc.y) - swing / dt;
+    return Vec2(vc.x, vc.y) - swing(Vec2(lc.x, lc.y), before, angle) / dt;
 }
 
 bool World::at_goal(std::size_t i) const {
@@ -231,10 +228,7 @@ void World::step() {
         const double angle = body->GetAngle();
         const double turn = wrap_angle(sim_->new_heading(agents_[i].id) - angle);
         const b2Vec2 lc = body->GetLocalCenter();
-        const Vec2 local_centre(lc.x, lc.y);
-        const Vec2 swing = rotate(local_centre, std::cos(angle + turn), std::sin(angle + turn)) -
-                           rotate(local_centre, std::cos(angle), std::sin(angle));
-        const Vec2 vc = v + swing / dt;
+        const Vec2 vc = v + swing(Vec2(lc.x, lc.y), angle, angle + turn) / dt;
         body->SetLinearVelocity(b2Vec2(static_cast<float>(vc.x()), static_cast<float>(vc.y())));
         body->SetAngularVelocity(static_cast<float>(turn / dt));
     }

@@ -17,6 +17,20 @@ int orientation_i128(i128 ax, i128 ay, i128 bx, i128 by, i128 cx, i128 cy) {
     return d > 0 ? 1 : (d < 0 ? -1 : 0);
 }
 
+// By hand: (1, 0) turned a quarter turn about the origin lands on (0, 1): it moved by (-1, 1);
+// (2, 1) turned half a turn lands on (-2, -1): it moved by (-4, -2). No turn, no move.
+TEST(Swing, KnownAnswers) {
+    const Vec2 a = swing(Vec2(1, 0), 0.0, 0.5 * M_PI);
+    EXPECT_NEAR(a.x(), -1.0, 1e-15);
+    EXPECT_NEAR(a.y(), 1.0, 1e-15);
+    const Vec2 b = swing(Vec2(2, 1), 0.3, 0.3 + M_PI);
+    EXPECT_NEAR((b - Vec2(-2 * (2 * std::cos(0.3) - std::sin(0.3)),
+                          -2 * (2 * std::sin(0.3) + std::cos(0.3))))
+                    .norm(),
+                0.0, 1e-14);
+    EXPECT_EQ(swing(Vec2(3, -4), 1.2, 1.2), Vec2(0, 0));
+}
+
 TEST(Orientation, SimpleCases) {
     EXPECT_EQ(orientation({0, 0}, {1, 0}, {0, 1}), 1);
     EXPECT_EQ(orientation({0, 0}, {1, 0}, {0, -1}), -1);
@@ -118,13 +132,13 @@ TEST(Polygon, LocatePointMatchesRectangleUnion) {
 }
 
 TEST(Segments, IntersectionCases) {
-    EXPECT_TRUE(segments_intersect({0, 0}, {2, 2}, {0, 2}, {2, 0}));    // proper crossing
+    EXPECT_TRUE(segments_intersect({0, 0}, {2, 2}, {0, 2}, {2, 0}));  // proper crossing
     EXPECT_FALSE(segments_intersect({0, 0}, {1, 1}, {0, 2}, {0.9, 1.1}));
-    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {1, 0}, {1, 5}));    // T junction
-    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {2, 0}, {3, 1}));    // shared endpoint
-    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));    // collinear overlap
-    EXPECT_FALSE(segments_intersect({0, 0}, {1, 0}, {2, 0}, {3, 0}));   // collinear, apart
-    EXPECT_FALSE(segments_intersect({0, 0}, {1, 0}, {0, 1}, {1, 1}));   // parallel
+    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {1, 0}, {1, 5}));   // T junction
+    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {2, 0}, {3, 1}));   // shared endpoint
+    EXPECT_TRUE(segments_intersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));   // collinear overlap
+    EXPECT_FALSE(segments_intersect({0, 0}, {1, 0}, {2, 0}, {3, 0}));  // collinear, apart
+    EXPECT_FALSE(segments_intersect({0, 0}, {1, 0}, {0, 1}, {1, 1}));  // parallel
     EXPECT_TRUE(on_segment({0, 0}, {3, 3}, {1, 1}));
     EXPECT_FALSE(on_segment({0, 0}, {3, 3}, {4, 4}));
     // 0.1 and 0.3 are not exactly representable: (0.1, 0.3) is off the line y = 3x by a few
@@ -163,8 +177,8 @@ TEST(Segments, RandomGridMatchesIntegerSolve) {
         }
         const Vec2 a(ax, ay), b(bx, by), c(cx, cy), d(dx, dy);
         ASSERT_EQ(segments_intersect(a, b, c, d), expect)
-            << ax << "," << ay << " " << bx << "," << by << " | " << cx << "," << cy << " "
-            << dx << "," << dy;
+            << ax << "," << ay << " " << bx << "," << by << " | " << cx << "," << cy << " " << dx
+            << "," << dy;
         ASSERT_EQ(segments_intersect(c, d, a, b), expect);
         hits += expect;
     }
@@ -250,9 +264,8 @@ TEST(Polygon, DiameterAndHullMatchBruteForce) {
         ASSERT_GT(signed_area(hull), 0.0);
         for (const Vec2& v : pts) ASSERT_TRUE(contains_point(hull, v));
         for (std::size_t i = 0; i < hull.size(); ++i)  // strictly convex
-            ASSERT_EQ(orientation(hull[i], hull[(i + 1) % hull.size()],
-                                  hull[(i + 2) % hull.size()]),
-                      1);
+            ASSERT_EQ(
+                orientation(hull[i], hull[(i + 1) % hull.size()], hull[(i + 2) % hull.size()]), 1);
     }
 }
 
