@@ -9,6 +9,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(MATRVO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MATRVO_WERROR "Treat warnings as errors" OFF)

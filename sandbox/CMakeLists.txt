@@ -1,9 +1,17 @@
-# The sandbox executable: CLI subcommands (cli/), and the OSMesa/ImGui front end (render/, ui/).
+# The sandbox executable: CLI subcommands (cli/), and the OSMesa/ImGui front end (render/, ui/),
+# built when MATRVO_BUILD_FRONTEND is on (the CLI sees it as MATRVO_WITH_FRONTEND).
+
+# The benchmark scenes (lattice, ring, mixed shapes) for `sandbox bench`, `sandbox soak` and the
+# Google Benchmark kernels in tests/bench: not part of the engine library.
+add_library(matrvo_bench_scenes STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_scenes.cpp)
+target_include_directories(matrvo_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(matrvo_bench_scenes PUBLIC matrvo_steer PRIVATE matrvo_warnings)
+
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(sandbox ${cli_srcs})
 target_include_directories(sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox)
-target_link_libraries(sandbox PRIVATE matrvo_engine CLI11::CLI11 matrvo_warnings)
-target_compile_definitions(sandbox PRIVATE
+target_link_libraries(sandbox PRIVATE matrvo_engine matrvo_bench_scenes CLI11::CLI11 matrvo_warnings)
+target_compile_definitions(sandbox PRIVATE MATRVO_WITH_FRONTEND=$<BOOL:${MATRVO_BUILD_FRONTEND}>
   MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
 set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

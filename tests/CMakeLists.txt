@@ -22,7 +22,8 @@ function(matrvo_test layer)
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${layer})
 endfunction()
 
-matrvo_test(geometry matrvo_geometry)
+# Box2D: the oracle of the exact-contact tests.
+matrvo_test(geometry matrvo_geometry box2d::box2d)
 matrvo_test(shape matrvo_shape)
 matrvo_test(steer matrvo_steer)
 matrvo_test(world matrvo_world)
@@ -36,21 +37,18 @@ if(TARGET matrvo_frontend)
   matrvo_test(frontend matrvo_frontend)
 endif()
 
+# The layer rule (engine/CMakeLists.txt), shown by the compiler.
+add_subdirectory(layering)
+
 # Google Benchmark kernels (not part of ctest: speed is measured, not asserted).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(bench_srcs)
   add_executable(bench_kernels ${bench_srcs})
-  target_link_libraries(bench_kernels PRIVATE matrvo_engine benchmark::benchmark_main nanoflann::nanoflann
+  target_link_libraries(bench_kernels PRIVATE matrvo_engine matrvo_bench_scenes benchmark::benchmark_main nanoflann::nanoflann
                         matrvo_warnings)
   target_compile_definitions(bench_kernels PRIVATE ${MATRVO_TEST_DEFS})
   set_target_properties(bench_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
-
-# Diagnostic tools (not tests): the first exact collision of a scenario, explained.
-add_executable(diag_first_collision ${CMAKE_CURRENT_SOURCE_DIR}/diag/diag_first_collision.cpp)
-target_link_libraries(diag_first_collision PRIVATE matrvo_engine matrvo_warnings)
-target_compile_definitions(diag_first_collision PRIVATE ${MATRVO_TEST_DEFS})
-set_target_properties(diag_first_collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # libFuzzer targets (MATRVO_FUZZ, clang only; docs/fuzzing.md). Each runs as a ctest labelled
 # `fuzz` for a bounded time on a fresh copy of its seed corpus in the build tree.

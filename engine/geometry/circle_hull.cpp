@@ -1,4 +1,5 @@
 #include "geometry/circle_hull.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -210,8 +211,8 @@ bool circle_hull(std::span<const Circle> in, CircleHull& out) {
         // Back at the start after a full turn: the hull is closed. The pseudo-angle is not
         // additive, so compare the true accumulated angle.
         const double step = std::atan2(cross(normal, best_n), normal.dot(best_n));
-        const double step_pos = step < -1e-12 ? step + 2.0 * M_PI : std::max(step, 0.0);
-        if (turned + step_pos >= 2.0 * M_PI - 1e-9 && cur == start && guard > 0) return true;
+        const double step_pos = step < -1e-12 ? step + 2.0 * kPi : std::max(step, 0.0);
+        if (turned + step_pos >= 2.0 * kPi - 1e-9 && cur == start && guard > 0) return true;
         if (out.size() == out.kCapacity) break;
         out.push(cs[cur], best_n);
         turned += step_pos;

@@ -12,7 +12,7 @@
 #include <array>
 #include <span>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

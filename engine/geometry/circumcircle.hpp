@@ -3,7 +3,7 @@
 // (paper Sec. 3.3, Voronoi vertices of the boundary samples).
 #include <optional>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

@@ -1,4 +1,5 @@
 #include "geometry/ellipse_polygon.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,12 @@ Polygon circumscribed_polygon(const Ellipse& e, int k) {
     k = std::max(k, 3);
     // Regular k-gon about the unit circle: tangent points at 2 pi i / k, vertices half-way
     // between them at distance 1 / cos(pi / k). Map x -> c + R(angle) diag(a, b) x.
-    const double rv = 1.0 / std::cos(M_PI / k);
+    const double rv = 1.0 / std::cos(kPi / k);
     const double cs = std::cos(e.angle), sn = std::sin(e.angle);
     Polygon out;
     out.reserve(static_cast<size_t>(k));
     for (int i = 0; i < k; ++i) {
-        const double t = (2.0 * i + 1.0) * M_PI / k;
+        const double t = (2.0 * i + 1.0) * kPi / k;
         const Vec2 local(e.a * rv * std::cos(t), e.b * rv * std::sin(t));
         out.push_back(e.c + rotate(local, cs, sn));
     }

@@ -2,7 +2,7 @@
 // Polygons circumscribed about an ellipse, used by the ERVO baseline: every edge is tangent to
 // the ellipse, so the polygon CONTAINS it (conservative). The polygon is the affine image of the
 // regular k-gon circumscribed about the unit circle; affine maps keep tangency and containment.
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

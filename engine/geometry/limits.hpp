@@ -36,6 +36,7 @@ inline constexpr double kMaxCoordinate = 1e5;      // m
 inline constexpr double kMaxHeading = 1e3;         // rad, |heading| (any angle fits in [-pi, pi])
 inline constexpr double kMaxSpeed = 100.0;         // m/s, max_speed and pref_speed
 inline constexpr double kMaxTurnRate = 100.0;      // rad/s
+inline constexpr double kMaxBrakeDecel = 100.0;    // m/s^2, brake_decel
 inline constexpr double kMaxResponsibility = 1.0;  // share of the avoidance an agent takes
 inline constexpr double kMaxHorizon = 1000.0;      // s, tau, tau_obstacle, ctmat_margin_time
 inline constexpr double kMaxMargin = 100.0;        // m, ctmat_margin

@@ -14,7 +14,7 @@
 // - an area below 1e-9 of the squared diameter (a polygon thinner than a hair).
 #include <string>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

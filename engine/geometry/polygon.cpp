@@ -1,4 +1,4 @@
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 
 #include <algorithm>
 #include <array>

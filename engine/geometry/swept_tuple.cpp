@@ -1,4 +1,5 @@
 #include "geometry/swept_tuple.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <array>
@@ -222,7 +223,7 @@ bool hull_contains_circle(std::span<const Circle> hull, const Circle& c, double 
 }
 
 int swept_circle_count(double a0, double a1, int segments) {
-    const int quarter = static_cast<int>(std::ceil((a1 - a0) / (0.5 * M_PI) - 1e-12));
+    const int quarter = static_cast<int>(std::ceil((a1 - a0) / (0.5 * kPi) - 1e-12));
     return std::max({segments, quarter, 1}) + 1;
 }
 

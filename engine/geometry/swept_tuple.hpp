@@ -19,11 +19,11 @@
 #include <span>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
+#include "geometry/angles.hpp"
 
 namespace matrvo {
 
-inline constexpr double kTwoPi = 6.28318530717958647692528676655900577;
 
 // One arc of a support envelope: `circle` is extreme for the outward normals from angle `begin`
 // (in [0, 2pi)) counter-clockwise up to the next arc's begin; the last arc wraps to the first.

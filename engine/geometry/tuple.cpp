@@ -1,4 +1,4 @@
-#include "geometry/tuple.hpp"
+#include "matrvo/tuple.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,5 @@
-#include "scenario/corpus.hpp"
+#include "matrvo/corpus.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,16 +11,15 @@
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 #include "scenario/split_mix.hpp"
 #include "shape/proxies.hpp"
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 
 namespace matrvo {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 // Ring spacings (neighbouring bodies' disc-centre distance / the widest disc diameter): sparse,
 // medium and the densest the corpus asks for.

@@ -1,4 +1,5 @@
-#include "scenario/generators.hpp"
+#include "matrvo/generators.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace matrvo {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k, const Vec2& p,
                          const Vec2& goal) {

@@ -1,4 +1,4 @@
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +14,12 @@
 #include "geometry/input_file.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
-#include "scenario/generators.hpp"
-#include "shape/shape_file.hpp"
-#include "world/broad_phase.hpp"
-#include "world/convex_decomposition.hpp"
-#include "world/exact_contact.hpp"
+#include "matrvo/generators.hpp"
+#include "matrvo/shape_file.hpp"
+#include "matrvo/broad_phase.hpp"
+#include "geometry/convex_decomposition.hpp"
+#include "matrvo/exact_contact.hpp"
+#include "matrvo/polygon.hpp"
 
 namespace matrvo {
 namespace {
@@ -142,6 +143,8 @@ AgentParams parse_params(const Reader& r, const json& j, const std::string& path
         r.positive(j, "goal_radius", path, base.goal_radius, limits::kMaxCoordinate, "m");
     p.max_turn_rate =
         r.positive(j, "max_turn_rate", path, base.max_turn_rate, limits::kMaxTurnRate, "rad/s");
+    p.brake_decel =
+        r.positive(j, "brake_decel", path, base.brake_decel, limits::kMaxBrakeDecel, "m/s^2");
     if (j.contains("heading_policy"))
         p.heading_policy = parse_policy(r, r.string(j, "heading_policy", path, ""),
                                         path + "/heading_policy");
@@ -149,7 +152,7 @@ AgentParams parse_params(const Reader& r, const json& j, const std::string& path
 }
 
 #define MATRVO_PARAM_KEYS "max_speed", "pref_speed", "responsibility", "goal_radius", \
-                          "max_turn_rate", "heading_policy"
+                          "max_turn_rate", "heading_policy", "brake_decel"
 
 std::vector<Vec2> parse_via(const Reader& r, const json& j, const std::string& path) {
     std::vector<Vec2> out;
@@ -272,7 +275,7 @@ json to_json(const Vec2& v) { return json::array({v.x(), v.y()}); }
 json params_json(const AgentParams& p) {
     return json{{"max_speed", p.max_speed},         {"pref_speed", p.pref_speed},
                 {"responsibility", p.responsibility}, {"goal_radius", p.goal_radius},
-                {"max_turn_rate", p.max_turn_rate},
+                {"max_turn_rate", p.max_turn_rate},   {"brake_decel", p.brake_decel},
                 {"heading_policy", std::string(heading_policy_name(p.heading_policy))}};
 }
 
@@ -349,17 +352,6 @@ void check_generated(const ScenarioAgent& a, const std::string& file, const std:
     if (a.goal) check(*a.goal, "/goal");
 }
 
-bool point_in_polygon(const Polygon& poly, const Vec2& p) {
-    bool in = false;
-    for (std::size_t i = 0, n = poly.size(), j = n - 1; i < n; j = i++) {
-        const Vec2& a = poly[i];
-        const Vec2& b = poly[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) &&
-            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-            in = !in;
-    }
-    return in;
-}
 
 }  // namespace
 
@@ -405,36 +397,37 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     const std::string method = r.string(j, "method", "", "matrvo");
     const auto m = parse_method(method);
     if (!m) r.fail("/method", "unknown method '" + method + "' (expected " + method_names() + ")");
-    s.method = *m;
+    s.params.method = *m;
     if (j.contains("params")) {
         const json& p = j["params"];
         r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
                                        "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
-                                       "horizon_backoff", "via_radius", "liveness",
+                                       "horizon_backoff", "sidestep", "via_radius", "liveness",
                                        "liveness_window", "liveness_stall_distance",
                                        "liveness_turn_rate", "liveness_max_turn",
                                        "liveness_priority_gain", "liveness_park_gain",
                                        "liveness_free_tolerance", "liveness_near_goal"});
         using namespace limits;
-        s.tau = r.positive(p, "tau", "/params", s.tau, kMaxHorizon, "s");
-        s.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.tau_obstacle, kMaxHorizon, "s");
-        s.neighbour_dist =
-            r.positive(p, "neighbour_dist", "/params", s.neighbour_dist, kMaxNeighbourDist, "m");
-        s.max_neighbours =
-            r.integer(p, "max_neighbours", "/params", s.max_neighbours, 0, kMaxNeighbours);
+        s.params.tau = r.positive(p, "tau", "/params", s.params.tau, kMaxHorizon, "s");
+        s.params.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.params.tau_obstacle, kMaxHorizon, "s");
+        s.params.neighbour_dist =
+            r.positive(p, "neighbour_dist", "/params", s.params.neighbour_dist, kMaxNeighbourDist, "m");
+        s.params.max_neighbours =
+            r.integer(p, "max_neighbours", "/params", s.params.max_neighbours, 0, kMaxNeighbours);
         s.time_step = r.positive(p, "time_step", "/params", s.time_step, kMaxTimeStep, "s");
         if (s.time_step < kMinTimeStep)
             r.fail("/params/time_step",
                    fmt(s.time_step) + " is below the limit " + fmt(kMinTimeStep) + " s");
         s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0, kMaxTuples);
-        s.ctmat_margin =
-            r.non_negative(p, "ctmat_margin", "/params", s.ctmat_margin, kMaxMargin, "m");
-        s.ctmat_margin_time = r.non_negative(p, "ctmat_margin_time", "/params", s.ctmat_margin_time,
+        s.params.ctmat_margin =
+            r.non_negative(p, "ctmat_margin", "/params", s.params.ctmat_margin, kMaxMargin, "m");
+        s.params.ctmat_margin_time = r.non_negative(p, "ctmat_margin_time", "/params", s.params.ctmat_margin_time,
                                              kMaxHorizon, "s");
-        s.horizon_backoff =
-            r.integer(p, "horizon_backoff", "/params", s.horizon_backoff, 0, kMaxHorizonBackoff);
+        s.params.horizon_backoff =
+            r.integer(p, "horizon_backoff", "/params", s.params.horizon_backoff, 0, kMaxHorizonBackoff);
+        s.params.sidestep = r.boolean(p, "sidestep", "/params", s.params.sidestep);
         s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius, kMaxCoordinate, "m");
-        LivenessParams& l = s.liveness;
+        LivenessParams& l = s.params.liveness;
         l.enabled = r.boolean(p, "liveness", "/params", l.enabled);
         l.window = r.positive(p, "liveness_window", "/params", l.window, kMaxHorizon, "s");
         l.stall_distance = r.non_negative(p, "liveness_stall_distance", "/params", l.stall_distance,
@@ -506,25 +499,26 @@ std::string scenario_to_json(const Scenario& s) {
     j["name"] = s.name;
     if (!s.description.empty()) j["description"] = s.description;
     if (!s.shapes_dir.empty()) j["shapes_dir"] = s.shapes_dir;
-    j["method"] = std::string(method_name(s.method));
-    j["params"] = {{"tau", s.tau},
-                   {"tau_obstacle", s.tau_obstacle},
-                   {"neighbour_dist", s.neighbour_dist},
-                   {"max_neighbours", s.max_neighbours},
+    j["method"] = std::string(method_name(s.params.method));
+    j["params"] = {{"tau", s.params.tau},
+                   {"tau_obstacle", s.params.tau_obstacle},
+                   {"neighbour_dist", s.params.neighbour_dist},
+                   {"max_neighbours", s.params.max_neighbours},
                    {"time_step", s.time_step},
-                   {"ctmat_margin", s.ctmat_margin},
-                   {"ctmat_margin_time", s.ctmat_margin_time},
-                   {"horizon_backoff", s.horizon_backoff},
+                   {"ctmat_margin", s.params.ctmat_margin},
+                   {"ctmat_margin_time", s.params.ctmat_margin_time},
+                   {"horizon_backoff", s.params.horizon_backoff},
+                   {"sidestep", s.params.sidestep},
                    {"via_radius", s.via_radius},
-                   {"liveness", s.liveness.enabled},
-                   {"liveness_window", s.liveness.window},
-                   {"liveness_stall_distance", s.liveness.stall_distance},
-                   {"liveness_turn_rate", s.liveness.turn_rate},
-                   {"liveness_max_turn", s.liveness.max_turn},
-                   {"liveness_priority_gain", s.liveness.priority_gain},
-                   {"liveness_park_gain", s.liveness.park_gain},
-                   {"liveness_free_tolerance", s.liveness.free_tolerance},
-                   {"liveness_near_goal", s.liveness.near_goal}};
+                   {"liveness", s.params.liveness.enabled},
+                   {"liveness_window", s.params.liveness.window},
+                   {"liveness_stall_distance", s.params.liveness.stall_distance},
+                   {"liveness_turn_rate", s.params.liveness.turn_rate},
+                   {"liveness_max_turn", s.params.liveness.max_turn},
+                   {"liveness_priority_gain", s.params.liveness.priority_gain},
+                   {"liveness_park_gain", s.params.liveness.park_gain},
+                   {"liveness_free_tolerance", s.params.liveness.free_tolerance},
+                   {"liveness_near_goal", s.params.liveness.near_goal}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;
     j["seed"] = s.seed;
     j["duration"] = s.duration;
@@ -613,10 +607,10 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
             if (outlines_overlap(placed[i], obstacle_pieces[k]))
                 throw InputError(f, where[i] + "/position",
                                  "agent starts inside obstacle " + std::to_string(k));
-            if (a.goal && point_in_polygon(out.scenario.obstacles[k].vertices, *a.goal))
+            if (a.goal && contains_point(out.scenario.obstacles[k].vertices, *a.goal))
                 throw InputError(f, where[i] + "/goal", "goal inside obstacle " + std::to_string(k));
             for (std::size_t v = 0; v < a.via.size(); ++v)
-                if (point_in_polygon(out.scenario.obstacles[k].vertices, a.via[v]))
+                if (contains_point(out.scenario.obstacles[k].vertices, a.via[v]))
                     throw InputError(f, where[i] + "/via/" + std::to_string(v),
                                      "waypoint inside obstacle " + std::to_string(k));
         }

@@ -1,7 +1,7 @@
 // CTMAT construction pipeline (paper Sec. 3.3); each stage lives in its own unit:
 // ctmat_triangulation (CGAL CDT), ctmat_medial (T/S/J, medial circles, Gamma filter),
 // ctmat_cover (cover optimisation, exact repair, tuple merging).
-#include "shape/ctmat_builder.hpp"
+#include "matrvo/ctmat_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,16 +1,16 @@
 #include "shape/ctmat_cover.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 
 namespace matrvo {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Weight of the paper's energy E (Eq. 2) against the area objective: small, so that it only
 // breaks ties in favour of staying close to the medial circle.
 constexpr double kEnergyWeight = 0.01;

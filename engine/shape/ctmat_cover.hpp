@@ -5,8 +5,8 @@
 #include <array>
 #include <vector>
 
-#include "geometry/tuple.hpp"
-#include "geometry/types.hpp"
+#include "matrvo/tuple.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

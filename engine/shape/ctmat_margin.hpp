@@ -3,7 +3,7 @@
 // two circles with radii grown by m is the hull of the originals plus a disc of radius m, the
 // union of the grown tuples is exactly the union of the original tuples dilated by m, so it
 // contains every point within m of the outline.
-#include "shape/shape_model.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo {
 

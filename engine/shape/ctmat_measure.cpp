@@ -1,4 +1,4 @@
-#include "shape/ctmat_measure.hpp"
+#include "matrvo/ctmat_measure.hpp"
 
 namespace matrvo {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 #include "shape/ctmat_triangulation.hpp"
 
 namespace matrvo {

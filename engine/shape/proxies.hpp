@@ -1,6 +1,6 @@
 #pragma once
 // Conservative proxies used by the baselines: ORCA's disc and ERVO's ellipse.
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

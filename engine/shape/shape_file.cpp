@@ -1,4 +1,4 @@
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 #include "geometry/input_file.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
-#include "geometry/polygon.hpp"
-#include "shape/ctmat_builder.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/ctmat_builder.hpp"
 #include "shape/proxies.hpp"
 
 namespace matrvo {

@@ -1,4 +1,4 @@
-#include "shape/shape_library.hpp"
+#include "matrvo/shape_library.hpp"
 
 #include <algorithm>
 #include <fstream>

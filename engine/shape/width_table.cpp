@@ -1,4 +1,5 @@
 #include "shape/width_table.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,7 +23,7 @@ double wrap_2pi(double a) {
 // Into (-pi, pi].
 double wrap_pi(double a) {
     a = wrap_2pi(a);
-    return a > M_PI ? a - kTwoPi : a;
+    return a > kPi ? a - kTwoPi : a;
 }
 
 int active(std::span<const SupportArc> env, double phi) {
@@ -60,8 +61,8 @@ WidthTable::WidthTable(std::span<const Circle> circles) {
     // one's is phi + pi. Breakpoints of w are those of either side.
     std::vector<double> brk;
     for (const SupportArc& a : env) {
-        brk.push_back(wrap_2pi(a.begin - 0.5 * M_PI));
-        brk.push_back(wrap_2pi(a.begin - 1.5 * M_PI));
+        brk.push_back(wrap_2pi(a.begin - 0.5 * kPi));
+        brk.push_back(wrap_2pi(a.begin - 1.5 * kPi));
     }
     std::sort(brk.begin(), brk.end());
     brk.erase(std::unique(brk.begin(), brk.end()), brk.end());
@@ -71,8 +72,8 @@ WidthTable::WidthTable(std::span<const Circle> circles) {
         const double s = brk[k];
         const double e = k + 1 < brk.size() ? brk[k + 1] : brk[0] + kTwoPi;
         const double mid = wrap_2pi(0.5 * (s + e));
-        const int i = active(env, wrap_2pi(mid + 0.5 * M_PI));
-        const int j = active(env, wrap_2pi(mid + 1.5 * M_PI));
+        const int i = active(env, wrap_2pi(mid + 0.5 * kPi));
+        const int j = active(env, wrap_2pi(mid + 1.5 * kPi));
         if (i == last_i && j == last_j) continue;
         last_i = i;
         last_j = j;
@@ -105,7 +106,7 @@ WidthTable::WidthTable(std::span<const Circle> circles) {
             max_ = std::max(max_, piece_value(p, x));
         }
         if (s + wrap_2pi(gamma - s) <= e) max_ = std::max(max_, p.base + amp);
-        if (s + wrap_2pi(gamma + M_PI - s) <= e) min_ = std::min(min_, p.base - amp);
+        if (s + wrap_2pi(gamma + kPi - s) <= e) min_ = std::min(min_, p.base - amp);
     }
 }
 

@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
-#include "geometry/types.hpp"
-#include "shape/shape_model.hpp"
+#include "matrvo/types.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo {
 

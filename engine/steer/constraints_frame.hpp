@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "geometry/circle_hull.hpp"
-#include "shape/shape_model.hpp"
+#include "matrvo/shape_model.hpp"
 #include "shape/width_table.hpp"
-#include "steer/half_plane.hpp"
+#include "matrvo/half_plane.hpp"
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {

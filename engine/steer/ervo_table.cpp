@@ -1,4 +1,5 @@
 #include "steer/ervo_table.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,8 @@
 namespace matrvo {
 
 ErvoTable::ErvoTable(const Ellipse& a, const Ellipse& b, const ErvoTableOptions& options) {
-    const int count = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI / options.bin - 1e-9)));
-    bin_ = 2.0 * M_PI / count;  // equal bins that tile the full turn
+    const int count = std::max(1, static_cast<int>(std::ceil(kTwoPi / options.bin - 1e-9)));
+    bin_ = kTwoPi / count;  // equal bins that tile the full turn
     offset_b_ = b.c;
     const int k = std::clamp(options.polygon_vertices, 3, kCircleHullCapacity / 2);
 
@@ -42,10 +43,7 @@ ErvoTable::ErvoTable(const Ellipse& a, const Ellipse& b, const ErvoTableOptions&
 }
 
 int ErvoTable::bin_of(double relative_heading) const {
-    double phi = std::fmod(relative_heading, 2.0 * M_PI);
-    if (phi < 0.0) phi += 2.0 * M_PI;
-    const int i = static_cast<int>(phi / bin_);
-    return std::clamp(i, 0, bins() - 1);
+    return angle_bin(relative_heading, bin_, bins());
 }
 
 void ErvoTable::lookup(const Vec2& pos_a, double heading_a, const Vec2& pos_b, double heading_b,

@@ -7,6 +7,7 @@
 // distance of B's polygon: rotating any point y of P(Q_B) by |phi - phi_c| <= bin / 2 moves it by
 // at most |y| * 2 sin(bin / 4), so the entry contains the exact sum for every phi in the bin.
 // The offset of B's ellipse from its body origin is rotated exactly at lookup time.
+#include <numbers>
 #include <vector>
 
 #include "geometry/circle_hull.hpp"
@@ -14,7 +15,7 @@
 namespace matrvo {
 
 struct ErvoTableOptions {
-    double bin = 3.14159265358979323846 / 36.0;  // relative-orientation bin width (rad)
+    double bin = std::numbers::pi / 36.0;  // relative-orientation bin width (rad)
     int polygon_vertices = 16;                   // vertices of each circumscribed polygon
 };
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 #include "shape/width_table.hpp"
 
 namespace matrvo {

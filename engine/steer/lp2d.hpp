@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "steer/half_plane.hpp"
+#include "matrvo/half_plane.hpp"
 
 namespace matrvo {
 

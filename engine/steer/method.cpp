@@ -1,4 +1,4 @@
-#include "steer/method.hpp"
+#include "matrvo/method.hpp"
 
 #include <array>
 

@@ -1,4 +1,5 @@
 #include "steer/minkowski_table.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <array>
@@ -27,10 +28,7 @@ MinkowskiTable::MinkowskiTable(const MinkowskiTableOptions& options)
 }
 
 int MinkowskiTable::bin_of(double rel) const {
-    rel = std::fmod(rel, kTwoPi);
-    if (rel < 0.0) rel += kTwoPi;
-    const int k = static_cast<int>(rel / bin_);
-    return std::clamp(k, 0, bins_ - 1);
+    return angle_bin(rel, bin_, bins_);
 }
 
 std::size_t MinkowskiTable::memory_bytes() const {

@@ -18,15 +18,16 @@
 // concurrent lookups are safe.
 #include <cstdint>
 #include <span>
+#include <numbers>
 #include <vector>
 
 #include "geometry/circle_hull.hpp"
-#include "shape/shape_model.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo {
 
 struct MinkowskiTableOptions {
-    double bin = 3.14159265358979323846 / 36.0;  // theta_E, relative-orientation bin width (rad)
+    double bin = std::numbers::pi / 36.0;  // theta_E, relative-orientation bin width (rad)
     int sweep_segments = 1;                      // pieces of the swept arc per bin (1 or 2)
 };
 

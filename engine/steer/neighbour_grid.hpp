@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

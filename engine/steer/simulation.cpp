@@ -1,4 +1,4 @@
-#include "steer/simulation.hpp"
+#include "matrvo/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 #include "steer/constraints_frame.hpp"
 #include "steer/ervo_table.hpp"
 #include "steer/heading_fit_frame.hpp"
+#include "steer/liveness.hpp"
 #include "steer/lp2d.hpp"
 #include "steer/minkowski_table.hpp"
 #include "steer/minkowski_table_lines.hpp"

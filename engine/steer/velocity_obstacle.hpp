@@ -5,7 +5,7 @@
 // containing the origin it is convex, bounded by two legs (tangent rays from the origin) and the
 // front face (the part of the boundary of M / tau visible from the origin).
 #include "geometry/circle_hull.hpp"
-#include "steer/half_plane.hpp"
+#include "matrvo/half_plane.hpp"
 
 namespace matrvo {
 

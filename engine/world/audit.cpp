@@ -1,4 +1,4 @@
-#include "world/audit.hpp"
+#include "matrvo/audit.hpp"
 
 #include <cmath>
 
@@ -31,7 +31,7 @@ void tally(AuditCounts& c, bool predicted, bool exact, bool overlap, bool exact_
 
 void Auditor::observe(const World& world) {
     const std::size_t n = world.agent_count();
-    const double tau = world.scenario().tau;
+    const double tau = world.scenario().params.tau;
     placed_.resize(n);
     centres_.resize(n);
     radii_.resize(n);
@@ -50,7 +50,7 @@ void Auditor::observe(const World& world) {
         radii_[i] = q.disc.r;
     }
     // Neighbour range as in the steering: bounding discs within neighbour_dist of each other.
-    broad_.pairs(centres_, radii_, world.scenario().neighbour_dist, pairs_);
+    broad_.pairs(centres_, radii_, world.scenario().params.neighbour_dist, pairs_);
     for (const auto& [i, j] : pairs_) {
         const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
         const Vec2 va = world.velocity(a), vb = world.velocity(b);

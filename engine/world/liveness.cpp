@@ -1,9 +1,9 @@
-#include "world/liveness.hpp"
+#include "matrvo/liveness_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "world/route_planner.hpp"
+#include "matrvo/route_planner.hpp"
 
 namespace matrvo {
 

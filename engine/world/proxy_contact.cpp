@@ -1,4 +1,5 @@
 #include "world/proxy_contact.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +10,6 @@ namespace matrvo {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 double support_max(std::span<const Circle> circles, const Vec2& u) {
     double m = -kInf;

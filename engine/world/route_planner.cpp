@@ -1,4 +1,4 @@
-#include "world/route_planner.hpp"
+#include "matrvo/route_planner.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
-#include "world/scene_run.hpp"
+#include "matrvo/scene_run.hpp"
 
 #include <chrono>
 
-#include "world/world.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "geometry/atomic_file.hpp"
-#include "world/world.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 

@@ -1,4 +1,5 @@
-#include "world/world.hpp"
+#include "matrvo/world.hpp"
+#include "geometry/angles.hpp"
 
 #include <box2d/box2d.h>
 
@@ -8,7 +9,7 @@
 #include <cstring>
 #include <map>
 
-#include "world/convex_decomposition.hpp"
+#include "geometry/convex_decomposition.hpp"
 
 namespace matrvo {
 
@@ -21,7 +22,6 @@ namespace {
 // Route nodes sit this much further out than the shape's reach from obstacle corners (m).
 constexpr double kRouteMargin = 0.3;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDefaultDensity = 100.0;  // kg/m^2 when a shape gives no mass
 
 double wrap_angle(double a) {
@@ -64,12 +64,7 @@ AgentDef make_def(const ScenarioAgent& a, std::shared_ptr<const ShapeModel> shap
     d.position = a.position;
     d.heading = a.heading;
     d.goal = a.via.empty() ? a.goal : std::optional<Vec2>(a.via.front());
-    d.goal_radius = a.params.goal_radius;
-    d.max_speed = a.params.max_speed;
-    d.pref_speed = a.params.pref_speed;
-    d.responsibility = a.params.responsibility;
-    d.heading_policy = a.params.heading_policy;
-    d.max_turn_rate = a.params.max_turn_rate;
+    static_cast<AgentParams&>(d) = a.params;
     return d;
 }
 
@@ -77,16 +72,10 @@ AgentDef make_def(const ScenarioAgent& a, std::shared_ptr<const ShapeModel> shap
 
 World::World(const LoadedScenario& sc, const WorldOptions& options)
     : scenario_(sc.scenario), options_(options), b2_(std::make_unique<Box2D>()) {
-    SimParams p;
+    // The scenario's parameters as they are; the world's options choose the method and threads,
+    // and the scenario's seed seeds the liveness layer.
+    SimParams p = scenario_.params;
     p.method = options.method;
-    p.tau = scenario_.tau;
-    p.tau_obstacle = scenario_.tau_obstacle;
-    p.neighbour_dist = scenario_.neighbour_dist;
-    p.max_neighbours = scenario_.max_neighbours;
-    p.ctmat_margin = scenario_.ctmat_margin;
-    p.ctmat_margin_time = scenario_.ctmat_margin_time;
-    p.horizon_backoff = scenario_.horizon_backoff;
-    p.liveness = scenario_.liveness;
     p.liveness.seed = scenario_.seed;
     p.threads = std::max(1, options.threads);
     sim_ = std::make_unique<Simulation>(p);

@@ -13,8 +13,8 @@
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "scenario/scenario.hpp"
-#include "world/audit.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/audit.hpp"
 
 namespace {
 
@@ -100,7 +100,7 @@ int audit(const AuditArgs& a) {
         return 0;
     }
     std::printf("audit of %s (%zu agents, %d steps, tau %.3g s)\n", sc.scenario.name.c_str(),
-                sc.agents.size(), steps, sc.scenario.tau);
+                sc.agents.size(), steps, sc.scenario.params.tau);
     std::printf("%-7s %-8s %10s %10s %10s %8s %9s %9s\n", "method", "repr", "checked", "predicted",
                 "false_pos", "fp_ratio", "overlaps", "false_neg");
     for (const auto& r : results) {

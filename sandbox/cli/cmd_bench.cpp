@@ -18,9 +18,9 @@
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "shape/shape_library.hpp"
-#include "steer/bench_scenes.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/shape_library.hpp"
+#include "bench/bench_scenes.hpp"
+#include "matrvo/simulation.hpp"
 
 namespace {
 

@@ -22,9 +22,9 @@
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "geometry/polygon.hpp"
-#include "shape/ctmat_measure.hpp"
-#include "shape/shape_file.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/ctmat_measure.hpp"
+#include "matrvo/shape_file.hpp"
 
 namespace matrvo::cli {
 namespace {

@@ -15,9 +15,9 @@
 #include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
 #include "geometry/limits.hpp"
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 #include "world/trajectory_recorder.hpp"
-#include "world/world.hpp"
+#include "matrvo/world.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ struct RunArgs {
 matrvo::LoadedScenario load(const RunArgs& a) {
     matrvo::Scenario s = matrvo::parse_scenario(matrvo::read_input_file(a.scenario), a.scenario);
     if (a.seed) s.seed = *a.seed;
-    if (!a.liveness.empty()) s.liveness.enabled = a.liveness == "on";
+    if (!a.liveness.empty()) s.params.liveness.enabled = a.liveness == "on";
     return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
 }
 
@@ -45,7 +45,7 @@ void frames_protect(const std::string& input);  // no frame may replace the scen
 
 int run(const RunArgs& a) {
     const matrvo::LoadedScenario sc = load(a);
-    matrvo::Method method = sc.scenario.method;
+    matrvo::Method method = sc.scenario.params.method;
     if (!a.method.empty()) {
         const auto m = matrvo::parse_method(a.method);
         if (!m)
@@ -83,7 +83,7 @@ int run(const RunArgs& a) {
                          {"steps", st.ticks},
                          {"time", world.time()},
                          {"threads", a.threads},
-                         {"liveness_layer", sc.scenario.liveness.enabled},
+                         {"liveness_layer", sc.scenario.params.liveness.enabled},
                          {"reached_goal", world.agents_at_goal()},
                          {"completion_time", st.completion_time >= 0.0
                                                  ? nlohmann::json(st.completion_time)
@@ -104,7 +104,7 @@ int run(const RunArgs& a) {
         std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"
                   << "method:            " << matrvo::method_name(method) << ", " << a.threads
                   << " thread(s), liveness layer "
-                  << (sc.scenario.liveness.enabled ? "on" : "off") << "\n"
+                  << (sc.scenario.params.liveness.enabled ? "on" : "off") << "\n"
                   << "agents:            " << world.agent_count() << "\n"
                   << "steps:             " << st.ticks << " (" << world.time() << " s simulated, dt "
                   << sc.scenario.time_step << " s)\n"
@@ -156,10 +156,10 @@ matrvo::cli::Register reg([](CLI::App& app) {
 }  // namespace
 
 // ---- PNG frames of the run (front end: sandbox/render/frame_writer.hpp) ----------------------
-// Kept in one block so that the run command above stays about the world. matrvo_frontend, when it
-// is built, adds GL_GLEXT_PROTOTYPES to everything that links it; without it the options are
-// refused with a clear message.
-#ifdef GL_GLEXT_PROTOTYPES
+// Kept in one block so that the run command above stays about the world. MATRVO_WITH_FRONTEND is
+// the CMake option MATRVO_BUILD_FRONTEND (1 when the OSMesa front end is built); without it the
+// options are refused with a clear message.
+#if MATRVO_WITH_FRONTEND
 #include "render/frame_writer.hpp"
 #include "ui/frame_size.hpp"
 #endif
@@ -170,7 +170,7 @@ struct FrameArgs {
     std::string dir, protect;
     int every = 1;
     std::string size = "1280x720";
-#ifdef GL_GLEXT_PROTOTYPES
+#if MATRVO_WITH_FRONTEND
     std::unique_ptr<matrvo::render::FrameWriter> writer;
     matrvo::render::SceneView view;
 #endif
@@ -186,7 +186,7 @@ void frames_protect(const std::string& input) { frame_args().protect = input; }
 void frames_step(const matrvo::World& world, int tick) {
     FrameArgs& f = frame_args();
     if (f.dir.empty()) return;
-#ifdef GL_GLEXT_PROTOTYPES
+#if MATRVO_WITH_FRONTEND
     if (!f.writer) {
         const auto [w, h] = matrvo::ui::parse_frame_size(f.size);
         f.writer = std::make_unique<matrvo::render::FrameWriter>(f.dir, f.every, w, h, f.protect);

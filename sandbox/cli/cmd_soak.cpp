@@ -23,11 +23,11 @@
 #include "cli/soak_check.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
-#include "scenario/scenario.hpp"
-#include "shape/shape_library.hpp"
-#include "steer/bench_scenes.hpp"
-#include "steer/simulation.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/shape_library.hpp"
+#include "bench/bench_scenes.hpp"
+#include "matrvo/simulation.hpp"
+#include "matrvo/world.hpp"
 
 namespace {
 
@@ -147,7 +147,7 @@ int soak(const SoakArgs& a) {
         const matrvo::LoadedScenario sc =
             matrvo::load_scenario(a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
         steps = sc.scenario.steps();  // to its end
-        method = a.method.empty() ? sc.scenario.method : parse_method_option(a.method);
+        method = a.method.empty() ? sc.scenario.params.method : parse_method_option(a.method);
         subject = std::make_unique<WorldSubject>(sc, matrvo::WorldOptions{method, a.threads});
         label = sc.scenario.name + " (" + a.scenario + ")";
     } else {

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "world/liveness.hpp"
+#include "matrvo/liveness_metrics.hpp"
 
 namespace matrvo::cli {
 

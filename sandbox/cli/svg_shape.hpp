@@ -3,7 +3,7 @@
 // medial circles, the minimum enclosing disc and ellipse, and a legend with the area ratios.
 #include <string>
 
-#include "shape/shape_model.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo::cli {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "geometry/tuple.hpp"
+#include "matrvo/tuple.hpp"
 
 namespace matrvo::cli {
 namespace {

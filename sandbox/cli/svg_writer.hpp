@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/polygon.hpp"
-#include "geometry/types.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo::cli {
 

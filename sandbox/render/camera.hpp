@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo::render {
 

@@ -8,7 +8,7 @@
 #include "render/png_writer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/simulation.hpp"
 
 namespace matrvo::render {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry/types.hpp"
-#include "shape/shape_model.hpp"
+#include "matrvo/types.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo::render {
 

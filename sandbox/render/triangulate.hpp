@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo::render {
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 
 namespace matrvo::ui {
 

@@ -1,4 +1,5 @@
 #include "ui/editor.hpp"
+#include "geometry/angles.hpp"
 
 #include <imgui.h>
 #include <SDL.h>
@@ -6,7 +7,7 @@
 #include <cmath>
 
 #include "geometry/input_error.hpp"
-#include "scenario/generators.hpp"
+#include "matrvo/generators.hpp"
 
 namespace matrvo::ui {
 
@@ -162,8 +163,8 @@ void Editor::shortcuts() {
         if (pressed(SDL_SCANCODE_SPACE)) playing_ = !playing_;
         if (pressed(SDL_SCANCODE_PERIOD)) step_once();
         if (pressed(SDL_SCANCODE_DELETE) || pressed(SDL_SCANCODE_BACKSPACE)) delete_selected();
-        if (pressed(SDL_SCANCODE_Q)) rotate_selected(M_PI / 12);
-        if (pressed(SDL_SCANCODE_E)) rotate_selected(-M_PI / 12);
+        if (pressed(SDL_SCANCODE_Q)) rotate_selected(kPi / 12);
+        if (pressed(SDL_SCANCODE_E)) rotate_selected(-kPi / 12);
         if (pressed(SDL_SCANCODE_R)) runner_revision_ = -1;  // reset the run
         if (pressed(SDL_SCANCODE_F)) fit_view();
         if (pressed(SDL_SCANCODE_1)) tool_ = Tool::select;

@@ -10,7 +10,7 @@
 
 #include "render/camera.hpp"
 #include "render/scene_view.hpp"
-#include "shape/shape_library.hpp"
+#include "matrvo/shape_library.hpp"
 #include "ui/document.hpp"
 #include "ui/scene_runner.hpp"
 
@@ -69,6 +69,7 @@ private:
     void shortcuts();
     void panel_scenario();
     void panel_run();
+    void panel_steering_params(const Scenario& s);
     void panel_shape_view();
     void agent_properties();
     bool button(const char* label);

@@ -3,7 +3,7 @@
 // recordings: all three drive the UI through the same path (Editor::feed).
 #include <string>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo::ui {
 

@@ -5,8 +5,9 @@
 #include <cmath>
 
 #include "geometry/input_error.hpp"
-#include "shape/shape_file.hpp"
-#include "steer/method.hpp"
+#include "geometry/angles.hpp"
+#include "matrvo/shape_file.hpp"
+#include "matrvo/method.hpp"
 #include "ui/editor.hpp"
 
 namespace matrvo::ui {
@@ -125,19 +126,67 @@ void Editor::agent_properties() {
     float pos[2] = {static_cast<float>(a.position.x()), static_cast<float>(a.position.y())};
     if (ImGui::InputFloat2("position", pos, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
         doc_->change([&](Scenario& s) { doc_->explicit_agent(s, k).position = Vec2(pos[0], pos[1]); });
-    float deg = static_cast<float>(a.heading * 180.0 / M_PI);
+    float deg = static_cast<float>(a.heading * 180.0 / kPi);
     const bool moved = ImGui::SliderFloat("heading", &deg, -180.f, 180.f, "%.0f deg");
     if (ImGui::IsItemActivated()) doc_->begin_live();  // one undo step per slider drag
     if (moved)
-        doc_->live([&](Scenario& s) { doc_->explicit_agent(s, k).heading = deg * M_PI / 180.0; });
+        doc_->live([&](Scenario& s) { doc_->explicit_agent(s, k).heading = deg * kPi / 180.0; });
     track("heading");
     if (a.goal) ImGui::Text("goal (%.2f, %.2f)", a.goal->x(), a.goal->y());
     else ImGui::TextDisabled("no goal (Set goal tool, then click)");
-    if (button("Rotate +15")) rotate_selected(M_PI / 12);
+    if (button("Rotate +15")) rotate_selected(kPi / 12);
     ImGui::SameLine();
-    if (button("Rotate -15")) rotate_selected(-M_PI / 12);
+    if (button("Rotate -15")) rotate_selected(-kPi / 12);
     ImGui::SameLine();
     if (button("Delete")) delete_selected();
+}
+
+// Every other steering parameter of the scenario (SimParams: docs/scenarios.md), folded away by
+// default; each change is one undoable edit, applied when the widget is released.
+void Editor::panel_steering_params(const Scenario& s) {
+    if (!ImGui::CollapsingHeader("steering parameters")) return;
+    track("steering parameters");
+    const auto real = [&](const char* label, double value, float lo, float hi, const char* fmt,
+                          auto&& set) {
+        float v = static_cast<float>(value);
+        ImGui::SliderFloat(label, &v, lo, hi, fmt);
+        if (ImGui::IsItemDeactivatedAfterEdit())
+            doc_->change([&](Scenario& sc) { set(sc.params, static_cast<double>(v)); });
+    };
+    const SimParams& p = s.params;
+    real("tau obstacle (s)", p.tau_obstacle, 0.1f, 10.f, "%.1f",
+         [](SimParams& q, double v) { q.tau_obstacle = v; });
+    real("ctmat margin (m)", p.ctmat_margin, 0.f, 1.f, "%.2f",
+         [](SimParams& q, double v) { q.ctmat_margin = v; });
+    real("ctmat margin time (s)", p.ctmat_margin_time, 0.f, 0.5f, "%.3f",
+         [](SimParams& q, double v) { q.ctmat_margin_time = v; });
+    int backoff = p.horizon_backoff;
+    ImGui::SliderInt("horizon back-off", &backoff, 0, 10);
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        doc_->change([&](Scenario& sc) { sc.params.horizon_backoff = backoff; });
+    bool sidestep = p.sidestep;
+    if (ImGui::Checkbox("sidestep", &sidestep))
+        doc_->change([&](Scenario& sc) { sc.params.sidestep = sidestep; });
+    bool live = p.liveness.enabled;
+    if (ImGui::Checkbox("liveness layer", &live))
+        doc_->change([&](Scenario& sc) { sc.params.liveness.enabled = live; });
+    const LivenessParams& l = p.liveness;
+    real("stall window (s)", l.window, 0.5f, 10.f, "%.1f",
+         [](SimParams& q, double v) { q.liveness.window = v; });
+    real("stall distance (m)", l.stall_distance, 0.f, 2.f, "%.2f",
+         [](SimParams& q, double v) { q.liveness.stall_distance = v; });
+    real("turn rate (rad/s)", l.turn_rate, 0.f, 2.f, "%.2f",
+         [](SimParams& q, double v) { q.liveness.turn_rate = v; });
+    real("max turn (rad)", l.max_turn, 0.f, 3.f, "%.2f",
+         [](SimParams& q, double v) { q.liveness.max_turn = v; });
+    real("priority gain", l.priority_gain, 1.f, 10.f, "%.1f",
+         [](SimParams& q, double v) { q.liveness.priority_gain = v; });
+    real("park gain", l.park_gain, 1.f, 10.f, "%.1f",
+         [](SimParams& q, double v) { q.liveness.park_gain = v; });
+    real("free tolerance", l.free_tolerance, 0.f, 1.f, "%.2f",
+         [](SimParams& q, double v) { q.liveness.free_tolerance = v; });
+    real("near goal (radii)", l.near_goal, 0.f, 20.f, "%.1f",
+         [](SimParams& q, double v) { q.liveness.near_goal = v; });
 }
 
 void Editor::panel_run() {
@@ -150,25 +199,25 @@ void Editor::panel_run() {
     const Scenario& s = doc_->scenario();
 
     // Method and parameters: each change is an undoable edit of the scenario.
-    int method = static_cast<int>(s.method);
+    int method = static_cast<int>(s.params.method);
     const auto methods = all_methods();
-    if (ImGui::BeginCombo("method", std::string(method_name(s.method)).c_str())) {
+    if (ImGui::BeginCombo("method", std::string(method_name(s.params.method)).c_str())) {
         for (Method m : methods) {
             if (ImGui::Selectable(std::string(method_name(m)).c_str(), static_cast<int>(m) == method))
-                doc_->change([&](Scenario& sc) { sc.method = m; });
+                doc_->change([&](Scenario& sc) { sc.params.method = m; });
             track(std::string(method_name(m)).c_str());
         }
         ImGui::EndCombo();
     }
     track("method");
-    float tau = static_cast<float>(s.tau), nd = static_cast<float>(s.neighbour_dist);
-    int maxn = s.max_neighbours;
+    float tau = static_cast<float>(s.params.tau), nd = static_cast<float>(s.params.neighbour_dist);
+    int maxn = s.params.max_neighbours;
     ImGui::SliderFloat("tau (s)", &tau, 0.5f, 10.f, "%.1f");
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.tau = tau; });
+    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.tau = tau; });
     ImGui::SliderFloat("neighbour dist (m)", &nd, 1.f, 50.f, "%.0f");
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.neighbour_dist = nd; });
+    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.neighbour_dist = nd; });
     ImGui::SliderInt("max neighbours", &maxn, 1, 50);
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.max_neighbours = maxn; });
+    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.max_neighbours = maxn; });
     int policy = static_cast<int>(s.agent_defaults.heading_policy);
     if (ImGui::Combo("heading policy", &policy, policy_names, 3))
         doc_->change([&](Scenario& sc) {
@@ -176,6 +225,7 @@ void Editor::panel_run() {
             for (auto& a : sc.agents) a.params.heading_policy = sc.agent_defaults.heading_policy;
         });
     if (ImGui::SliderInt("threads", &threads_, 1, 8)) runner_revision_ = -1;
+    panel_steering_params(s);
 
     ImGui::Separator();
     if (button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
@@ -301,7 +351,7 @@ void Editor::panel_shape_view() {
         const Circle& b = model->ctmat.circles[static_cast<std::size_t>(t.j)];
         ImVec2 pts[64];
         for (int k = 0; k < 64; ++k) {
-            const Vec2 d(std::cos(k * M_PI / 32), std::sin(k * M_PI / 32));
+            const Vec2 d(std::cos(k * kPi / 32), std::sin(k * kPi / 32));
             const Circle& c = a.c.dot(d) + a.r >= b.c.dot(d) + b.r ? a : b;
             pts[k] = map(c.c + c.r * d);
         }

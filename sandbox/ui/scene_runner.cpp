@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "world/exact_contact.hpp"
+#include "matrvo/exact_contact.hpp"
 #include "world/proxy_contact.hpp"
 
 namespace matrvo::ui {
@@ -44,9 +44,9 @@ SceneRunner::SceneRunner() = default;
 SceneRunner::~SceneRunner() = default;
 
 void SceneRunner::reset(const LoadedScenario& ls, int threads) {
-    world_ = std::make_unique<World>(ls, WorldOptions{ls.scenario.method, std::max(1, threads)});
+    world_ = std::make_unique<World>(ls, WorldOptions{ls.scenario.params.method, std::max(1, threads)});
     auditor_ = std::make_unique<Auditor>();
-    selected_rep_ = representation_of(ls.scenario.method);
+    selected_rep_ = representation_of(ls.scenario.params.method);
     obstacles_.clear();
     for (const Obstacle& o : ls.scenario.obstacles) obstacles_.push_back(o.vertices);
     const std::size_t n = world_->agent_count();

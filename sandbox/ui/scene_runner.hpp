@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "render/scene_view.hpp"
-#include "scenario/scenario.hpp"
-#include "world/audit.hpp"
-#include "world/broad_phase.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/audit.hpp"
+#include "matrvo/broad_phase.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo::ui {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "matrvo/types.hpp"
 #include "ui/input_event.hpp"
 
 namespace matrvo::ui {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "shape/ctmat_builder.hpp"
+#include "matrvo/ctmat_builder.hpp"
 #include "shape/proxies.hpp"
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 #include "../shape/test_ctmat_shapes.hpp"
 
 namespace {

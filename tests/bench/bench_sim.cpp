@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "shape/shape_library.hpp"
-#include "steer/bench_scenes.hpp"
+#include "matrvo/shape_library.hpp"
+#include "bench/bench_scenes.hpp"
 #include "steer/neighbour_grid.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/simulation.hpp"
 
 namespace matrvo {
 namespace {

@@ -14,9 +14,9 @@
 #include <sstream>
 
 #include "geometry/input_error.hpp"
-#include "scenario/corpus.hpp"
-#include "scenario/scenario.hpp"
-#include "world/scene_run.hpp"
+#include "matrvo/corpus.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/scene_run.hpp"
 
 namespace matrvo {
 namespace {

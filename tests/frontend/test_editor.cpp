@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "geometry/input_error.hpp"
-#include "scenario/scenario.hpp"
-#include "shape/shape_library.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/shape_library.hpp"
 #include "ui/app.hpp"
 #include "ui/session.hpp"
 

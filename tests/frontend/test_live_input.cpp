@@ -15,7 +15,7 @@
 #include <string>
 
 #include "frontend/x_server.hpp"
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 #include "ui/app.hpp"
 #include "ui/editor.hpp"
 

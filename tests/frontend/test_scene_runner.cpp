@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "render/scene_view.hpp"
-#include "scenario/scenario.hpp"
-#include "shape/shape_library.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/shape_library.hpp"
 #include "ui/app.hpp"
 #include "ui/scene_runner.hpp"
-#include "world/audit.hpp"
-#include "world/world.hpp"
+#include "matrvo/audit.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo::ui {
 namespace {
@@ -70,7 +70,7 @@ TEST(EditorRun, MatchesTheWorldSteppedDirectly) {
     const SceneRunner& run = app.editor().runner();
 
     const LoadedScenario ls = load_scenario(scn, default_shapes_dir());
-    World world(ls, WorldOptions{ls.scenario.method, 1});
+    World world(ls, WorldOptions{ls.scenario.params.method, 1});
     for (int i = 0; i < kSteps; ++i) world.step();
 
     ASSERT_EQ(run.agent_count(), world.agent_count());
@@ -91,7 +91,7 @@ TEST(EditorRun, MatchesTheWorldSteppedDirectly) {
     EXPECT_EQ(run.stats().at_goal, static_cast<int>(world.agents_at_goal()));
 
     // The false-positive statistics are the engine's audit of the same run.
-    const AuditResult audit = run_audit(ls, ls.scenario.method, kSteps, 1);
+    const AuditResult audit = run_audit(ls, ls.scenario.params.method, kSteps, 1);
     const matrvo::Representation reps[] = {matrvo::Representation::disc,
                                            matrvo::Representation::ellipse,
                                            matrvo::Representation::ctmat};

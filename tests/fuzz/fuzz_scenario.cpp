@@ -10,8 +10,8 @@
 #include <string>
 
 #include "geometry/input_error.hpp"
-#include "scenario/scenario.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
 
 namespace {
 
@@ -41,7 +41,7 @@ long generated_agents(const matrvo::Generator& g) {
 bool within_budget(const matrvo::Scenario& s) {
     long agents = static_cast<long>(s.agents.size());
     for (const matrvo::Generator& g : s.generators) agents += generated_agents(g);
-    if (agents > kMaxAgents || s.max_neighbours > kMaxNeighbours) return false;
+    if (agents > kMaxAgents || s.params.max_neighbours > kMaxNeighbours) return false;
     if (s.obstacles.size() > kMaxObstacles) return false;
     for (const matrvo::Obstacle& o : s.obstacles)
         if (o.vertices.size() > kMaxObstacleVertices) return false;
@@ -64,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!within_budget(s)) return 0;
         const matrvo::LoadedScenario loaded = matrvo::prepare_scenario(
             s, scenario_path(), std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes");
-        matrvo::World world(loaded, matrvo::WorldOptions{s.method, 1});
+        matrvo::World world(loaded, matrvo::WorldOptions{s.params.method, 1});
         for (int k = 0; k < kTicks; ++k) world.step();
     } catch (const matrvo::InputError&) {
     }

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "geometry/input_error.hpp"
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 
 namespace matrvo {
 namespace {

@@ -1,5 +1,5 @@
 // Polygon predicates against exact integer arithmetic and brute force.
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "geometry/tuple.hpp"
+#include "matrvo/tuple.hpp"
 
 namespace matrvo {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <numbers>
 #include <random>
 
-#include "geometry/polygon.hpp"
-#include "shape/ctmat_builder.hpp"
-#include "shape/ctmat_measure.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/ctmat_builder.hpp"
+#include "matrvo/ctmat_measure.hpp"
 #include "shape/proxies.hpp"
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 #include "test_ctmat_shapes.hpp"
 
 namespace matrvo {

@@ -1,7 +1,7 @@
 // Triangulation, T/S/J classification, medial graph and the Gamma filter rules (paper Eq. 1).
 #include <gtest/gtest.h>
 
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 #include "shape/ctmat_medial.hpp"
 #include "shape/ctmat_triangulation.hpp"
 #include "test_ctmat_shapes.hpp"

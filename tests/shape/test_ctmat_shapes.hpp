@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "geometry/polygon.hpp"
-#include "geometry/tuple.hpp"
-#include "geometry/types.hpp"
-#include "shape/ctmat_measure.hpp"
-#include "shape/shape_model.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/tuple.hpp"
+#include "matrvo/types.hpp"
+#include "matrvo/ctmat_measure.hpp"
+#include "matrvo/shape_model.hpp"
 
 namespace matrvo::testshapes {
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "geometry/circumcircle.hpp"
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 #include "shape/proxies.hpp"
 #include "test_ctmat_shapes.hpp"
 

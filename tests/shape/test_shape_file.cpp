@@ -1,5 +1,5 @@
 // Shape file parsing and validation: every accepted and rejected case, and the shipped outlines.
-#include "shape/shape_file.hpp"
+#include "matrvo/shape_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 
 #include "geometry/input_error.hpp"
-#include "geometry/polygon.hpp"
+#include "matrvo/polygon.hpp"
 
 namespace matrvo {
 namespace {

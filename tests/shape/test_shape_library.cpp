@@ -1,5 +1,5 @@
 // Shape library: lookup by name field and by file stem, caching, errors, thread safety.
-#include "shape/shape_library.hpp"
+#include "matrvo/shape_library.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "geometry/swept_tuple.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/simulation.hpp"
 #include "test_simulation_util.hpp"
 
 namespace matrvo {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "steer/liveness.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/simulation.hpp"
 #include "test_simulation_util.hpp"
 
 namespace matrvo {

@@ -14,8 +14,8 @@
 
 #include "geometry/swept_tuple.hpp"
 #include "shape/ctmat_margin.hpp"
-#include "shape/shape_file.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/shape_file.hpp"
+#include "matrvo/simulation.hpp"
 #include "steer/velocity_obstacle.hpp"
 #include "test_simulation_util.hpp"
 

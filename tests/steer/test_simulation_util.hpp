@@ -3,9 +3,9 @@
 #include <memory>
 #include <string>
 
-#include "geometry/polygon.hpp"
-#include "shape/shape_library.hpp"
-#include "steer/simulation.hpp"
+#include "matrvo/polygon.hpp"
+#include "matrvo/shape_library.hpp"
+#include "matrvo/simulation.hpp"
 
 namespace matrvo::test {
 

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "geometry/atomic_file.hpp"
-#include "scenario/scenario.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <functional>
 
-#include "world/liveness.hpp"
-#include "world/route_planner.hpp"
+#include "matrvo/liveness_metrics.hpp"
+#include "matrvo/route_planner.hpp"
 
 namespace matrvo {
 namespace {

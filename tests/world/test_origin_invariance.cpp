@@ -19,8 +19,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenario/scenario.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 namespace {
@@ -44,7 +44,7 @@ Scenario ring_of(const std::string& shape, const Vec2& d) {
     s.agent_defaults.goal_radius = 0.5;
     // The steering geometry is under test, without the liveness layer: its stall test is a
     // threshold, and a difference of one ulp can flip a decision and with it the run.
-    s.liveness.enabled = false;
+    s.params.liveness.enabled = false;
     constexpr int n = 8;
     for (int k = 0; k < n; ++k) {
         const double a = 2.0 * M_PI * k / n;

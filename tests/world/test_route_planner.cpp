@@ -1,7 +1,7 @@
 // The visibility-graph route planner against known answers: a clear line goes straight, a
 // square in the way is passed at its corner nodes with the exact shortest length, a wall with a
 // door routes through the door, and an enclosed goal has no route.
-#include "world/route_planner.hpp"
+#include "matrvo/route_planner.hpp"
 
 #include <gtest/gtest.h>
 

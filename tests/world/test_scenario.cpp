@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "geometry/input_error.hpp"
-#include "scenario/generators.hpp"
-#include "scenario/scenario.hpp"
+#include "matrvo/generators.hpp"
+#include "matrvo/scenario.hpp"
 
 namespace matrvo {
 namespace {
@@ -80,7 +80,7 @@ TEST(Scenario, ShippedScenariosRoundTripExactly) {
 TEST(Scenario, DoublesRoundTripBitExactly) {
     Scenario s;
     s.name = "precise";
-    s.tau = 0.1 + 0.2;  // not representable in short decimal form
+    s.params.tau = 0.1 + 0.2;  // not representable in short decimal form
     ScenarioAgent a;
     a.shape = "pedestrian";
     a.position = Vec2(std::nextafter(1.0, 2.0), -1.0 / 3.0);
@@ -170,11 +170,11 @@ TEST(Scenario, LivenessParamsRoundTrip) {
             "liveness_near_goal": 0, "liveness_free_tolerance": 0.25}, )");
     const LoadedScenario sc = load_scenario(write("live.json", body), kShapes);
     EXPECT_TRUE(LivenessParams{}.enabled);  // on unless a scenario says otherwise
-    EXPECT_FALSE(sc.scenario.liveness.enabled);
-    EXPECT_EQ(sc.scenario.liveness.window, 2.0);
-    EXPECT_EQ(sc.scenario.liveness.park_gain, 5.0);
-    EXPECT_EQ(sc.scenario.liveness.near_goal, 0.0);
-    EXPECT_EQ(sc.scenario.liveness.free_tolerance, 0.25);
+    EXPECT_FALSE(sc.scenario.params.liveness.enabled);
+    EXPECT_EQ(sc.scenario.params.liveness.window, 2.0);
+    EXPECT_EQ(sc.scenario.params.liveness.park_gain, 5.0);
+    EXPECT_EQ(sc.scenario.params.liveness.near_goal, 0.0);
+    EXPECT_EQ(sc.scenario.params.liveness.free_tolerance, 0.25);
     const fs::path saved = tmp_dir() / "live_saved.json";
     save_scenario(sc.scenario, saved);
     EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
@@ -188,9 +188,9 @@ TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
         "generators": [{"type": "lattice", "shapes": ["pedestrian"], "rows": 1, "cols": 2,
                         "origin": [0, 20], "spacing": 3, "goal_offset": [30, 0], "via": [[15, 25]]}]})";
     const LoadedScenario sc = load_scenario(write("via.json", body), kShapes);
-    EXPECT_EQ(sc.scenario.ctmat_margin, 0.25);
-    EXPECT_EQ(sc.scenario.ctmat_margin_time, 0.5);
-    EXPECT_EQ(sc.scenario.horizon_backoff, 1);
+    EXPECT_EQ(sc.scenario.params.ctmat_margin, 0.25);
+    EXPECT_EQ(sc.scenario.params.ctmat_margin_time, 0.5);
+    EXPECT_EQ(sc.scenario.params.horizon_backoff, 1);
     EXPECT_EQ(sc.scenario.via_radius, 2.5);
     ASSERT_EQ(sc.agents.size(), 3u);
     EXPECT_EQ(sc.agents[0].via, (std::vector<Vec2>{Vec2(10, 5), Vec2(20, -5)}));

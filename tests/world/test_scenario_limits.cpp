@@ -12,7 +12,7 @@
 
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "scenario/scenario.hpp"
+#include "matrvo/scenario.hpp"
 
 namespace matrvo {
 namespace {

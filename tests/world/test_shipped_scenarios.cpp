@@ -11,8 +11,8 @@
 #include <ostream>
 #include <string>
 
-#include "scenario/scenario.hpp"
-#include "world/world.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 namespace {

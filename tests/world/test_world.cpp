@@ -9,10 +9,10 @@
 #include <fstream>
 
 #include "geometry/input_error.hpp"
-#include "scenario/scenario.hpp"
-#include "world/audit.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/audit.hpp"
 #include "world/trajectory_recorder.hpp"
-#include "world/world.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 namespace {
@@ -140,7 +140,7 @@ LoadedScenario thin_pair(double gap) {
     Scenario s;
     s.name = "thin_pair";
     s.shapes_dir = "shapes";
-    s.method = Method::matrvo;
+    s.params.method = Method::matrvo;
     ScenarioAgent a;
     a.shape = "rod";
     a.position = Vec2(-8, 0);
@@ -198,9 +198,9 @@ LoadedScenario four_rods() {
     Scenario s;
     s.name = "four_rods";
     s.shapes_dir = "shapes";
-    s.max_neighbours = 0;
-    s.tau = 3.0;
-    s.neighbour_dist = 10.0;
+    s.params.max_neighbours = 0;
+    s.params.tau = 3.0;
+    s.params.neighbour_dist = 10.0;
     s.agent_defaults.pref_speed = 1.0;
     s.agent_defaults.max_speed = 2.0;
     ScenarioAgent a;
