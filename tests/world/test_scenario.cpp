@@ -9,6 +9,7 @@
 #include "geometry/input_error.hpp"
 #include "matrvo/generators.hpp"
 #include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
 
 namespace matrvo {
 namespace {
@@ -178,6 +179,70 @@ TEST(Scenario, LivenessParamsRoundTrip) {
     const fs::path saved = tmp_dir() / "live_saved.json";
     save_scenario(sc.scenario, saved);
     EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
+}
+
+// Every steering parameter a scenario file sets reaches the Simulation the world builds, and
+// every agent parameter its agents' definitions: a field the world forgot to pass, or the
+// parser to read, keeps its default here.
+TEST(Scenario, EverySteeringParameterReachesTheSimulation) {
+    const std::string body = R"({"name": "t", "method": "orca", "seed": 7,
+        "params": {"tau": 2.5, "tau_obstacle": 0.75, "neighbour_dist": 7, "max_neighbours": 4,
+                   "ctmat_margin": 0.05, "ctmat_margin_time": 0.01, "horizon_backoff": 2,
+                   "sidestep": false, "liveness": false, "liveness_window": 2,
+                   "liveness_stall_distance": 0.2, "liveness_turn_rate": 0.5,
+                   "liveness_max_turn": 1, "liveness_priority_gain": 2, "liveness_park_gain": 3,
+                   "liveness_free_tolerance": 0.2, "liveness_near_goal": 5},
+        "agent_defaults": {"max_speed": 3, "pref_speed": 2, "responsibility": 0.25,
+                           "goal_radius": 0.75, "max_turn_rate": 0.5, "heading_policy": "velocity",
+                           "brake_decel": 2.5},
+        "agents": [{"shape": "sedan", "position": [0, 0], "goal": [20, 0]}]})";
+    const LoadedScenario sc = load_scenario(write("all_params.json", body), kShapes);
+    const World world(sc, WorldOptions{Method::matrvo, 1});
+    const SimParams& p = world.simulation().params();
+    EXPECT_EQ(p.method, Method::matrvo);  // the world's option, not the file's
+    EXPECT_EQ(p.tau, 2.5);
+    EXPECT_EQ(p.tau_obstacle, 0.75);
+    EXPECT_EQ(p.neighbour_dist, 7.0);
+    EXPECT_EQ(p.max_neighbours, 4);
+    EXPECT_EQ(p.ctmat_margin, 0.05);
+    EXPECT_EQ(p.ctmat_margin_time, 0.01);
+    EXPECT_EQ(p.horizon_backoff, 2);
+    EXPECT_FALSE(p.sidestep);
+    EXPECT_FALSE(p.liveness.enabled);
+    EXPECT_EQ(p.liveness.window, 2.0);
+    EXPECT_EQ(p.liveness.stall_distance, 0.2);
+    EXPECT_EQ(p.liveness.turn_rate, 0.5);
+    EXPECT_EQ(p.liveness.max_turn, 1.0);
+    EXPECT_EQ(p.liveness.priority_gain, 2.0);
+    EXPECT_EQ(p.liveness.park_gain, 3.0);
+    EXPECT_EQ(p.liveness.free_tolerance, 0.2);
+    EXPECT_EQ(p.liveness.near_goal, 5.0);
+    EXPECT_EQ(p.liveness.seed, 7u);  // the scenario's seed
+    const AgentDef& d = world.simulation().def(world.agent_id(0));
+    EXPECT_EQ(d.max_speed, 3.0);
+    EXPECT_EQ(d.pref_speed, 2.0);
+    EXPECT_EQ(d.responsibility, 0.25);
+    EXPECT_EQ(d.goal_radius, 0.75);
+    EXPECT_EQ(d.max_turn_rate, 0.5);
+    EXPECT_EQ(d.heading_policy, HeadingPolicy::velocity);
+    EXPECT_EQ(d.brake_decel, 2.5);
+    const fs::path saved = tmp_dir() / "all_params_saved.json";
+    save_scenario(sc.scenario, saved);
+    EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
+    expect_error(with_agents(kAgent0, R"("params": {"sidestep": 1}, )"), "/params/sidestep",
+                 "expected true or false");
+    expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "goal": [20, 0],
+                                 "brake_decel": 0})"),
+                 "/agents/0/brake_decel", "must be > 0");
+}
+
+// A goal exactly on an obstacle's edge is inside the closed obstacle (the exact point test). The
+// crossing-number test it replaced counted a point on the right edge as outside.
+TEST(Scenario, GoalOnAnObstacleEdgeIsRefused) {
+    const std::string body = R"({"name": "t",
+        "obstacles": [{"vertices": [[30, -5], [40, -5], [40, 5], [30, 5]]}],
+        "agents": [{"shape": "pedestrian", "position": [0, 0], "goal": [40, 1]}]})";
+    expect_error(body, "/agents/0/goal", "goal inside obstacle 0");
 }
 
 TEST(Scenario, WaypointsAndSteeringParamsRoundTrip) {
