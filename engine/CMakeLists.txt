@@ -92,3 +92,6 @@ add_library(matrvo_engine INTERFACE)
 add_library(matrvo::engine ALIAS matrvo_engine)
 target_link_libraries(matrvo_engine INTERFACE matrvo_world)
 set_target_properties(matrvo_engine PROPERTIES EXPORT_NAME engine)
+
+# cmake --install: headers, libraries, matrvoConfig.cmake, matrvo.pc, shapes and shaders.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)

@@ -39,6 +39,8 @@ endif()
 
 # The layer rule (engine/CMakeLists.txt), shown by the compiler.
 add_subdirectory(layering)
+# cmake --install into a temporary prefix, then the example built against it with find_package.
+add_subdirectory(install)
 
 # Google Benchmark kernels (not part of ctest: speed is measured, not asserted).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
