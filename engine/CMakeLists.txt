@@ -95,3 +95,4 @@ set_target_properties(matrvo_engine PROPERTIES EXPORT_NAME engine)
 
 # cmake --install: headers, libraries, matrvoConfig.cmake, matrvo.pc, shapes and shaders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+add_subdirectory(python)

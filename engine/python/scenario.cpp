@@ -1,0 +1,304 @@
+// matrvo.Scenario, load_scenario, run_scenario, audit_scenario: a scenario file run or audited
+// the way `sandbox run` / `sandbox audit` do it, the result the same document as their --json
+// (docs/python.md lists the keys). The documents are built here rather than shared with the
+// CLI, which is not part of the library.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <string>
+
+#include "bindings.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/limits.hpp"
+#include "matrvo/audit.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/world.hpp"
+
+namespace matrvo::python {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What matrvo.Scenario holds (shared, so that the Python object can be passed around freely).
+struct ScenarioHandle {
+    LoadedScenario loaded;
+};
+
+using json = nlohmann::json;
+
+json or_null(double v) {
+    return v >= 0.0 ? json(v) : json(nullptr);
+}
+
+std::shared_ptr<ScenarioHandle> load(const fs::path& file, std::optional<std::uint64_t> seed,
+                                     std::optional<bool> liveness,
+                                     const std::optional<fs::path>& shapes_dir) {
+    Scenario s = parse_scenario(read_input_file(file), file.string());
+    if (seed) s.seed = *seed;
+    if (liveness) s.params.liveness.enabled = *liveness;
+    const fs::path fallback = shapes_dir.value_or(fs::path(MATRVO_DEFAULT_SHAPES_DIR));
+    return std::make_shared<ScenarioHandle>(ScenarioHandle{prepare_scenario(s, file, fallback)});
+}
+
+// The ranges of the CLI's --steps and --threads, worded like its messages.
+void check_range(const char* name, long long v, long long lo, long long hi) {
+    if (v < lo || v > hi)
+        throw std::invalid_argument(std::string(name) + ": " + std::to_string(v) +
+                                    " is out of range (" + std::to_string(lo) + ".." +
+                                    std::to_string(hi) + ")");
+}
+
+int steps_of(const LoadedScenario& sc, std::optional<int> steps) {
+    if (!steps) return sc.scenario.steps();
+    check_range("steps", *steps, 1, limits::kMaxSteps);
+    return *steps;
+}
+
+json liveness_json(const LivenessSummary& s) {
+    return {{"agents", s.agents},
+            {"arrived", s.arrived},
+            {"complete", s.complete},
+            {"completion_time", or_null(s.completion_time)},
+            {"at_goal", s.at_goal},
+            {"stalled", s.stalled},
+            {"pushed_off", s.pushed_off},
+            {"away_at_end", s.away_at_end},
+            {"median_delay_ratio", or_null(s.median_delay_ratio)},
+            {"max_delay_ratio", or_null(s.max_delay_ratio)},
+            {"median_path_ratio", or_null(s.median_path_ratio)},
+            {"max_path_ratio", or_null(s.max_path_ratio)},
+            {"time", s.time}};
+}
+
+json liveness_agents_json(const LivenessTracker& t) {
+    json rows = json::array();
+    for (std::size_t i = 0; i < t.agent_count(); ++i) {
+        const AgentLiveness a = t.agent(i);
+        rows.push_back({{"arrival_time", or_null(a.arrival_time)},
+                        {"at_goal", a.at_goal},
+                        {"time_away", a.time_away},
+                        {"longest_away", a.longest_away},
+                        {"path_length", a.path_length},
+                        {"free_flow_time", or_null(a.free_flow_time)},
+                        {"delay_ratio", or_null(a.delay_ratio)},
+                        {"path_ratio", or_null(a.path_ratio)},
+                        {"stalled", a.stalled},
+                        {"pushed_off", a.pushed_off}});
+    }
+    return rows;
+}
+
+json run_json(const LoadedScenario& sc, const World& world, int threads) {
+    const RunStats& st = world.stats();
+    return {{"scenario", sc.scenario.name},
+            {"method", std::string(method_name(world.method()))},
+            {"agents", world.agent_count()},
+            {"steps", st.ticks},
+            {"time", world.time()},
+            {"threads", threads},
+            {"liveness_layer", sc.scenario.params.liveness.enabled},
+            {"reached_goal", world.agents_at_goal()},
+            {"completion_time", or_null(st.completion_time)},
+            {"exact_collision_pairs", st.exact_collision_pairs.size()},
+            {"exact_collision_ticks", st.exact_collision_ticks},
+            {"obstacle_collision_ticks", st.obstacle_collision_ticks},
+            {"skin_contact_ticks", st.skin_contact_ticks},
+            {"mean_step_ms", st.ticks ? st.total_step_ms / st.ticks : 0.0},
+            {"max_step_ms", st.max_step_ms},
+            {"table_memory_bytes", world.simulation().table_memory_bytes()},
+            {"trajectory_hash", world.trajectory_hash()},
+            {"liveness", liveness_json(world.liveness().summary())},
+            {"liveness_agents", liveness_agents_json(world.liveness())}};
+}
+
+// `sandbox run`: the scenario's steps, or until every agent is at its goal at once.
+py::object run(const ScenarioHandle& h, const std::optional<std::string>& method_arg,
+               std::optional<int> steps_arg, int threads) {
+    const LoadedScenario& sc = h.loaded;
+    Method method = sc.scenario.params.method;
+    if (method_arg) {
+        const auto m = parse_method(*method_arg);
+        if (!m)
+            throw std::invalid_argument("method: unknown method '" + *method_arg + "' (expected " +
+                                        method_names() + ")");
+        method = *m;
+    }
+    check_range("threads", threads, 1, limits::kMaxThreads);
+    const int steps = steps_of(sc, steps_arg);
+    json doc;
+    {
+        py::gil_scoped_release unlocked;  // the run touches no Python object
+        World world(sc, WorldOptions{method, threads});
+        for (int t = 0; t < steps && world.agents_at_goal() != world.agent_count(); ++t)
+            world.step();
+        doc = run_json(sc, world, threads);
+    }
+    return to_python(doc);
+}
+
+// The representation each method steers with (the pairing of the paper's Table 1).
+Representation own_representation(Method m) {
+    switch (m) {
+        case Method::orca:
+            return Representation::disc;
+        case Method::ervo:
+            return Representation::ellipse;
+        default:
+            return Representation::ctmat;
+    }
+}
+
+json audit_rows(const AuditResult& r) {
+    json rows = json::array();
+    for (Representation rep : kRepresentations) {
+        const AuditCounts& c = r.counts[static_cast<int>(rep)];
+        rows.push_back({{"method", std::string(method_name(r.method))},
+                        {"representation", std::string(representation_name(rep))},
+                        {"own", rep == own_representation(r.method)},
+                        {"checked", c.checked},
+                        {"predicted", c.predicted},
+                        {"false_positives", c.false_positives},
+                        {"false_negatives", c.false_negatives},
+                        {"fp_ratio", c.fp_ratio()},
+                        {"overlaps", c.overlaps},
+                        {"overlap_false_positives", c.overlap_false_positives}});
+    }
+    return rows;
+}
+
+json audit_json(const LoadedScenario& sc, const std::vector<AuditResult>& results) {
+    json rows = json::array(), exact = json::object(), runs = json::array();
+    for (const AuditResult& r : results) {
+        const std::string name(method_name(r.method));
+        for (json& row : audit_rows(r)) rows.push_back(std::move(row));
+        exact[name] = r.exact_collision_ticks;
+        runs.push_back({{"method", name},
+                        {"agents", r.agents},
+                        {"steps", r.steps},
+                        {"reached_goal", r.reached_goal},
+                        {"exact_collision_pairs", r.exact_collision_pairs},
+                        {"exact_collision_ticks", r.exact_collision_ticks},
+                        {"obstacle_collision_ticks", r.obstacle_collision_ticks},
+                        {"liveness", liveness_json(r.liveness)}});
+    }
+    return {{"scenario", sc.scenario.name},
+            {"rows", rows},
+            {"exact_collisions", exact},
+            {"runs", runs}};
+}
+
+std::vector<Method> methods_from(const std::vector<std::string>& names) {
+    if (names.empty()) throw std::invalid_argument("methods: empty list");
+    std::vector<Method> out;
+    for (const std::string& n : names) {
+        const auto m = parse_method(n);
+        if (!m)
+            throw std::invalid_argument("methods: unknown method '" + n + "' (expected " +
+                                        method_names() + ")");
+        out.push_back(*m);
+    }
+    return out;
+}
+
+py::object audit(const ScenarioHandle& h, const std::vector<std::string>& method_names_arg,
+                 std::optional<int> steps_arg, int threads) {
+    const std::vector<Method> methods = methods_from(method_names_arg);
+    check_range("threads", threads, 1, limits::kMaxThreads);
+    const int steps = steps_of(h.loaded, steps_arg);
+    json doc;
+    {
+        py::gil_scoped_release unlocked;
+        std::vector<AuditResult> results;
+        for (Method m : methods) results.push_back(run_audit(h.loaded, m, steps, threads));
+        doc = audit_json(h.loaded, results);
+    }
+    return to_python(doc);
+}
+
+py::dict agent_dict(const ScenarioAgent& a) {
+    py::dict d;
+    d["shape"] = a.shape;
+    d["position"] = to_tuple(a.position);
+    d["heading"] = a.heading;
+    d["goal"] = a.goal ? py::object(to_tuple(*a.goal)) : py::object(py::none());
+    py::list via;
+    for (const Vec2& v : a.via) via.append(to_tuple(v));
+    d["via"] = via;
+    return d;
+}
+
+// The CLI's default method list of `sandbox audit`.
+const std::vector<std::string> kAuditMethods{"orca", "ervo", "matrvo"};
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+    py::class_<ScenarioHandle, std::shared_ptr<ScenarioHandle>>(
+        m, "Scenario", "A validated scenario: its shapes resolved and its generators expanded")
+        .def_property_readonly("file", [](const ScenarioHandle& h) { return h.loaded.file; })
+        .def_property_readonly("name",
+                               [](const ScenarioHandle& h) { return h.loaded.scenario.name; })
+        .def_property_readonly(
+            "description", [](const ScenarioHandle& h) { return h.loaded.scenario.description; })
+        .def_property_readonly("params",
+                               [](const ScenarioHandle& h) { return h.loaded.scenario.params; })
+        .def_property_readonly("time_step",
+                               [](const ScenarioHandle& h) { return h.loaded.scenario.time_step; })
+        .def_property_readonly(
+            "steps", [](const ScenarioHandle& h) { return h.loaded.scenario.steps(); },
+            "ticks of a full run (max_steps, or duration / time_step)")
+        .def_property_readonly("seed",
+                               [](const ScenarioHandle& h) { return h.loaded.scenario.seed; })
+        .def_property_readonly(
+            "shapes",
+            [](const ScenarioHandle& h) {
+                py::dict d;
+                for (const auto& [name, s] : h.loaded.shapes)
+                    d[py::str(name)] = std::const_pointer_cast<ShapeModel>(s);
+                return d;
+            },
+            "{name: Shape} of every shape the scenario names")
+        .def_property_readonly(
+            "agents",
+            [](const ScenarioHandle& h) {
+                py::list out;
+                for (const ScenarioAgent& a : h.loaded.agents) out.append(agent_dict(a));
+                return out;
+            },
+            "every agent (explicit, then generated): shape, position, heading, goal, via")
+        .def("__len__", [](const ScenarioHandle& h) { return h.loaded.agents.size(); })
+        .def("__repr__", [](const ScenarioHandle& h) {
+            return "<matrvo.Scenario '" + h.loaded.scenario.name +
+                   "': " + std::to_string(h.loaded.agents.size()) + " agents>";
+        });
+
+    m.def("load_scenario", &load, py::arg("file"), py::kw_only(), py::arg("seed") = py::none(),
+          py::arg("liveness") = py::none(), py::arg("shapes_dir") = py::none(),
+          "Reads and validates a scenario file (InputError naming the file, JSON path and "
+          "reason). seed and liveness override the file's, as `sandbox run --seed / --liveness`; "
+          "shapes_dir is searched last for the shapes it names.");
+
+    const auto from_file = [](const fs::path& file) { return load(file, {}, {}, {}); };
+    m.def("run_scenario", &run, py::arg("scenario"), py::kw_only(), py::arg("method") = py::none(),
+          py::arg("steps") = py::none(), py::arg("threads") = 1,
+          "Runs the Box2D world like `sandbox run`; returns the dict of its --json.");
+    m.def(
+        "run_scenario",
+        [from_file](const fs::path& file, const std::optional<std::string>& method,
+                    std::optional<int> steps,
+                    int threads) { return run(*from_file(file), method, steps, threads); },
+        py::arg("scenario"), py::kw_only(), py::arg("method") = py::none(),
+        py::arg("steps") = py::none(), py::arg("threads") = 1);
+    m.def("audit_scenario", &audit, py::arg("scenario"), py::kw_only(),
+          py::arg("methods") = kAuditMethods, py::arg("steps") = py::none(), py::arg("threads") = 1,
+          "The false-positive audit like `sandbox audit`; returns the dict of its --json.");
+    m.def(
+        "audit_scenario",
+        [from_file](const fs::path& file, const std::vector<std::string>& methods,
+                    std::optional<int> steps,
+                    int threads) { return audit(*from_file(file), methods, steps, threads); },
+        py::arg("scenario"), py::kw_only(), py::arg("methods") = kAuditMethods,
+        py::arg("steps") = py::none(), py::arg("threads") = 1);
+}
+
+}  // namespace matrvo::python
