@@ -1,41 +1,114 @@
 #include "steer/constraints_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 
-#include "geometry/ellipse_polygon.hpp"
-#include "shape/ctmat_margin.hpp"
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
 
-ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices,
-                          double ctmat_margin) {
-    ShapeKind k;
-    const ShapeModel& m = *model;
-    k.model = std::move(model);
-    k.margin = ctmat_margin;
-    k.steer_ctmat = inflated(m.ctmat, ctmat_margin);
-    for (const TupleIndex& t : k.steer_ctmat.tuples) {
-        const Circle& c0 = k.steer_ctmat.circles[static_cast<std::size_t>(t.i)];
-        const Circle& c1 = k.steer_ctmat.circles[static_cast<std::size_t>(t.j)];
-        k.tuple_c0.push_back(c0);
-        k.tuple_c1.push_back(c1);
-        k.tuple_bound.push_back(tuple_bounding_disc(c0, c1));
-        TupleHull h;
-        tuple_hull(c0, c1, h);
-        k.tuple_hull.push_back(h);
+void StepFrame::lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent) {
+    const std::size_t n = size();
+    pos.resize(n);
+    vel.resize(n);
+    pref.resize(n);
+    heading.resize(n);
+    cs.resize(n);
+    sn.resize(n);
+    max_speed.resize(n);
+    speed_bound.resize(n);
+    responsibility.resize(n);
+    turn_rate.resize(n);
+    bound.resize(n);
+    bound_c.resize(n);
+    bound_r.resize(n);
+    new_vel.resize(n);
+    new_heading.resize(n);
+    tuple_begin.resize(n + 1);
+    std::uint32_t tuples = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        tuple_begin[i] = tuples;
+        tuples += static_cast<std::uint32_t>(kinds[kind[i]].tuple_c0.size());
     }
-    k.ellipse_polygon = circumscribed_polygon(m.ellipse, ellipse_vertices);
-    k.width = WidthTable(k.steer_ctmat);
-    // One extent for every method: the disc around the minimum enclosing disc's centre that
-    // contains every representation, so the neighbour sets are identical across methods.
-    const Vec2 c = m.disc.c;
-    double r = m.disc.r;
-    for (const Vec2& v : m.outline) r = std::max(r, (v - c).norm());
-    for (const Circle& b : k.tuple_bound) r = std::max(r, (b.c - c).norm() + b.r);
-    for (const Vec2& v : k.ellipse_polygon) r = std::max(r, (v - c).norm());
-    k.bound = Circle{c, r};
-    return k;
+    tuple_begin[n] = tuples;
+    t0.resize(tuples);
+    t1.resize(tuples);
+    tbound.resize(tuples);
+    thull.resize(tuples);
+    max_neighbours = neighbours_per_agent;
+    neigh.resize(n * max_neighbours);
+    neigh_count.assign(n, 0);
+}
+
+void StepFrame::place(std::size_t i, const ShapeKind& k, const AgentState& s) {
+    const double c = std::cos(s.heading), si = std::sin(s.heading);
+    pos[i] = s.pos;
+    vel[i] = s.vel;
+    heading[i] = s.heading;
+    cs[i] = c;
+    sn[i] = si;
+    max_speed[i] = s.max_speed;
+    speed_bound[i] = std::max(s.max_speed, s.vel.norm());
+    responsibility[i] = s.responsibility;
+    pref[i] = s.pref;
+    turn_rate[i] = s.turn_rate;
+    const Vec2 bc = rotate(k.bound.c, c, si) + s.pos;
+    bound[i] = Circle{bc, k.bound.r};
+    bound_c[i] = bc;
+    bound_r[i] = k.bound.r;
+    // The tuples are only needed by matrvo; moving them is cheap, so do it for all methods and
+    // keep one code path.
+    for (std::size_t t = 0, b = tuple_begin[i]; t < k.tuple_c0.size(); ++t, ++b) {
+        t0[b] = Circle{rotate(k.tuple_c0[t].c, c, si) + s.pos, k.tuple_c0[t].r};
+        t1[b] = Circle{rotate(k.tuple_c1[t].c, c, si) + s.pos, k.tuple_c1[t].r};
+        tbound[b] = Circle{rotate(k.tuple_bound[t].c, c, si) + s.pos, k.tuple_bound[t].r};
+        thull[b] = k.tuple_hull[t];
+        thull[b].transform(c, si, s.pos);
+    }
+}
+
+void StepFrame::build_grid() {
+    grid.build(bound_c, bound_r);
+}
+
+void StepFrame::choose_neighbours(std::uint32_t a, double range, std::vector<Neighbour>& out) {
+    out.resize(max_neighbours);
+    const std::size_t found = grid.query(a, range, out);
+    neigh_count[a] = static_cast<std::uint32_t>(found);
+    for (std::size_t j = 0; j < found; ++j) neigh[a * max_neighbours + j] = out[j].index;
+}
+
+std::span<const std::uint32_t> StepFrame::neighbours(std::uint32_t a) const {
+    return std::span<const std::uint32_t>(neigh).subspan(a * max_neighbours, neigh_count[a]);
+}
+
+ConstraintFrame StepFrame::view(std::span<const ShapeKind> kinds,
+                                std::span<const std::unique_ptr<ErvoTable>> ervo,
+                                std::span<const ObstacleEdge> edges, double tau,
+                                double tau_obstacle, double dt) const {
+    ConstraintFrame f;
+    f.pos = pos;
+    f.vel = vel;
+    f.heading = heading;
+    f.cs = cs;
+    f.sn = sn;
+    f.max_speed = max_speed;
+    f.speed_bound = speed_bound;
+    f.responsibility = responsibility;
+    f.bound = bound;
+    f.kind = kind;
+    f.tuple_begin = tuple_begin;
+    f.t0 = t0;
+    f.t1 = t1;
+    f.tbound = tbound;
+    f.thull = thull;
+    f.kinds = kinds;
+    f.ervo = ervo;
+    f.edges = edges;
+    f.tau = tau;
+    f.tau_obstacle = tau_obstacle;
+    f.dt = dt;
+    return f;
 }
 
 double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {

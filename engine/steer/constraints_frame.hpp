@@ -1,60 +1,33 @@
 #pragma once
 // The per-step, read-only snapshot of every agent that the constraint builders work on: poses,
 // velocities and each representation already moved into the world frame (once per agent per
-// step, not once per pair). Indices are dense agent indices of the current step.
+// step, not once per pair), and the StepFrame that owns those arrays. Indices are dense agent
+// indices of the current step.
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "geometry/circle_hull.hpp"
-#include "matrvo/shape_model.hpp"
-#include "shape/width_table.hpp"
 #include "matrvo/half_plane.hpp"
+#include "steer/neighbour_grid.hpp"
+#include "steer/obstacle_edges.hpp"
+#include "steer/shape_kinds.hpp"
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
-
-class ErvoTable;
-
-// What the engine derives once from a ShapeModel, shared by all agents of that shape.
-struct ShapeKind {
-    std::shared_ptr<const ShapeModel> model;
-    double margin = 0.0;  // SimParams::ctmat_margin the steering tuples were built with
-    // The model's CTMAT with every radius grown by margin: what matrvo, matrvo-pre and the fit
-    // heading policy steer with. (The model's own CTMAT is the one audits judge.)
-    Ctmat steer_ctmat;
-    // A disc containing the outline and every proxy (disc, ellipse polygon, tuples), centred on
-    // the minimum enclosing disc: the extent used for neighbour distances and skip tests, the
-    // same for every method so that all methods see the same neighbours.
-    Circle bound;
-    std::vector<Circle> tuple_c0, tuple_c1;  // CTMAT tuples as circle pairs (i == j: twice)
-    std::vector<Circle> tuple_bound;         // disc containing each tuple
-    std::vector<TupleHull> tuple_hull;       // each tuple with its tangent normals (shape frame)
-    Polygon ellipse_polygon;                 // circumscribed polygon of the ellipse (obstacles)
-    WidthTable width;                        // width of the tuples' hull by direction (fit)
-};
-
-ShapeKind make_shape_kind(std::shared_ptr<const ShapeModel> model, int ellipse_vertices,
-                          double ctmat_margin);
-
-// An obstacle edge p -> q (a segment, radius 0) with its bounding disc.
-struct ObstacleEdge {
-    Vec2 p, q;
-    Circle bound;
-};
 
 struct ConstraintFrame {
     // Per agent (dense index).
     std::span<const Vec2> pos;
     std::span<const Vec2> vel;
     std::span<const double> heading;
-    std::span<const double> cs, sn;          // cos / sin of heading
+    std::span<const double> cs, sn;  // cos / sin of heading
     std::span<const double> max_speed;
-    std::span<const double> speed_bound;     // max(max_speed, |vel|): bound over the horizon
+    std::span<const double> speed_bound;  // max(max_speed, |vel|): bound over the horizon
     std::span<const double> responsibility;
-    std::span<const Circle> bound;           // world-frame ShapeKind::bound
-    std::span<const std::uint32_t> kind;     // index into kinds
+    std::span<const Circle> bound;               // world-frame ShapeKind::bound
+    std::span<const std::uint32_t> kind;         // index into kinds
     std::span<const std::uint32_t> tuple_begin;  // world tuples of agent i: [begin[i], begin[i+1])
     // World-frame tuples (all agents, concatenated).
     std::span<const Circle> t0, t1, tbound;
@@ -68,9 +41,63 @@ struct ConstraintFrame {
     double tau = 3.0, tau_obstacle = 1.5, dt = 0.1;
 };
 
+// The owned per-step data behind a ConstraintFrame: the live agents in dense order (the caller's
+// slot order) with every representation moved into the world frame, the neighbours each agent
+// chose and the answers of the step. The arrays grow to the scene's size once and are reused, so
+// a step allocates nothing once the scene has stopped growing.
+struct StepFrame {
+    // What the caller brings of one agent to a step.
+    struct AgentState {
+        Vec2 pos = Vec2::Zero(), vel = Vec2::Zero();
+        double heading = 0.0, max_speed = 1.0, responsibility = 1.0;
+        Vec2 pref = Vec2::Zero();  // the preferred velocity of this step
+        double turn_rate = 0.0;    // how fast it may turn during the step (0: fixed heading)
+    };
+
+    // Filled by the caller (dense order) before lay_out.
+    std::vector<std::uint32_t> slot;  // the caller's slot of each dense agent
+    std::vector<std::uint32_t> kind;  // index into the kinds
+
+    // Per agent (dense index); see ConstraintFrame.
+    std::vector<Vec2> pos, vel, pref;
+    std::vector<double> heading, cs, sn, max_speed, speed_bound, responsibility, turn_rate;
+    std::vector<Circle> bound;
+    std::vector<Vec2> bound_c;  // bound split for the neighbour grid
+    std::vector<double> bound_r;
+    std::vector<std::uint32_t> tuple_begin;
+    std::vector<Circle> t0, t1, tbound;
+    std::vector<TupleHull> thull;  // tangent normals rotated once per agent, not per pair
+    // The neighbours chosen this step: up to max_neighbours per agent, nearest first.
+    std::size_t max_neighbours = 0;
+    std::vector<std::uint32_t> neigh, neigh_count;
+    NeighbourGrid grid;
+    // The answers of the step.
+    std::vector<Vec2> new_vel;
+    std::vector<double> new_heading;
+
+    std::size_t size() const { return slot.size(); }
+    // Sizes every array for the agents of `slot` and `kind` (each agent's world tuples laid out
+    // by its kind) and forgets the neighbours of the last step.
+    void lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent);
+    // Agent i of kind k in the world frame.
+    void place(std::size_t i, const ShapeKind& k, const AgentState& s);
+    // The neighbour grid over the placed agents' bounds; after every place.
+    void build_grid();
+    // Up to max_neighbours nearest agents of a (gap < range), kept as a's neighbours of this step.
+    // `out` is working memory, left holding them with their gaps. Writes only a's entries, so
+    // workers may choose for different agents at once.
+    void choose_neighbours(std::uint32_t a, double range, std::vector<Neighbour>& out);
+    std::span<const std::uint32_t> neighbours(std::uint32_t a) const;
+    // The read-only view the constraint builders take.
+    ConstraintFrame view(std::span<const ShapeKind> kinds,
+                         std::span<const std::unique_ptr<ErvoTable>> ervo,
+                         std::span<const ObstacleEdge> edges, double tau, double tau_obstacle,
+                         double dt) const;
+};
+
 // Per-thread scratch reused between agents and steps.
 struct ConstraintScratch {
-    CircleHull hull;      // ERVO lookups
+    CircleHull hull;        // ERVO lookups
     CircleHull agent_hull;  // ERVO: the agent's ellipse polygon for obstacle edges
     CircleHull sum;
 };

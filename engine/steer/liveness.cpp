@@ -34,6 +34,17 @@ double liveness_agent_factor(std::uint64_t seed, std::uint32_t slot) {
     return 0.75 + 0.5 * u;
 }
 
+double liveness_weight(const LivenessLayer& layer, const LivenessParams& p, std::uint32_t slot) {
+    return p.enabled ? layer.status(slot).weight : 1.0;
+}
+
+Vec2 liveness_preferred(const LivenessLayer& layer, const LivenessParams& p, std::uint32_t slot,
+                        const Vec2& pref) {
+    if (!p.enabled) return pref;
+    const double turn = layer.status(slot).turn;
+    return turn > 0.0 ? turn_right(pref, turn) : pref;
+}
+
 Vec2 turn_right(const Vec2& v, double angle) {
     const double cs = std::cos(angle), sn = std::sin(angle);
     return Vec2(cs * v.x() + sn * v.y(), -sn * v.x() + cs * v.y());

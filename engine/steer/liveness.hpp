@@ -23,13 +23,12 @@
 #include <span>
 #include <vector>
 
-#include "matrvo/types.hpp"
 #include "matrvo/half_plane.hpp"
 #include "matrvo/liveness_params.hpp"
+#include "matrvo/types.hpp"
 #include "steer/lp2d.hpp"
 
 namespace matrvo {
-
 
 // The layer's per-agent memory, indexed by the caller's stable agent slot.
 class LivenessLayer {
@@ -67,6 +66,13 @@ class LivenessLayer {
     std::vector<std::uint32_t> order_;  // stalled agents, reused between steps
     std::vector<double> key_;           // remaining distance by slot, reused
 };
+
+// The layer's factor on the responsibility weight of a slot (1 when the layer is off).
+double liveness_weight(const LivenessLayer& layer, const LivenessParams& p, std::uint32_t slot);
+
+// A built-in preferred velocity turned by the layer for a slot (as is when the layer is off).
+Vec2 liveness_preferred(const LivenessLayer& layer, const LivenessParams& p, std::uint32_t slot,
+                        const Vec2& pref);
 
 // The per-agent factor in [0.75, 1.25] drawn from (seed, slot) by a fixed integer hash.
 double liveness_agent_factor(std::uint64_t seed, std::uint32_t slot);

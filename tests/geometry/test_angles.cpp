@@ -44,3 +44,47 @@ TEST(AngleBin, AgreesWithLongDoubleReduction) {
     }
     EXPECT_GT(checked, 19000);
 }
+
+TEST(WrapPi, InRangeAnglesComeBackUnchanged) {
+    // The remainder is exact: no rounding for an angle already in [-pi, pi].
+    for (const double a : {0.0, 0.1, -0.1, 1e-300, -3.0, 3.14159, kPi, -kPi})
+        EXPECT_EQ(wrap_pi(a), a) << a;
+}
+
+TEST(WrapPi, KnownAnswers) {
+    EXPECT_NEAR(wrap_pi(kTwoPi + 0.5), 0.5, 1e-15);
+    EXPECT_NEAR(wrap_pi(-kTwoPi - 0.5), -0.5, 1e-15);
+    EXPECT_NEAR(wrap_pi(1.5 * kPi), -0.5 * kPi, 1e-15);
+    EXPECT_NEAR(wrap_pi(-1.5 * kPi), 0.5 * kPi, 1e-15);
+    EXPECT_NEAR(std::abs(wrap_pi(3.0 * kPi)), kPi, 1e-15);
+}
+
+TEST(WrapPi, AgreesWithLongDoubleReductionAndStaysInRange) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1e3, 1e3);
+    for (int i = 0; i < 20000; ++i) {
+        const double a = u(rng);
+        const double w = wrap_pi(a);
+        ASSERT_LE(std::abs(w), kPi) << a;
+        const long double k = std::round((static_cast<long double>(a) - w) /
+                                         static_cast<long double>(kTwoPi));
+        // a - w is a whole number of (double) 2 pi turns, to the precision of a.
+        EXPECT_NEAR(static_cast<double>(a - w - k * static_cast<long double>(kTwoPi)), 0.0, 1e-12)
+            << a;
+    }
+}
+
+TEST(Wrap2Pi, KnownAnswersAndRange) {
+    EXPECT_EQ(wrap_2pi(0.0), 0.0);
+    EXPECT_NEAR(wrap_2pi(-0.5), kTwoPi - 0.5, 1e-15);
+    EXPECT_NEAR(wrap_2pi(kTwoPi + 0.25), 0.25, 1e-15);
+    // Just below zero the sum rounds to 2 pi itself, which is outside [0, 2 pi): it becomes 0.
+    EXPECT_EQ(wrap_2pi(-1e-17), 0.0);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-100.0, 100.0);
+    for (int i = 0; i < 10000; ++i) {
+        const double w = wrap_2pi(u(rng));
+        ASSERT_GE(w, 0.0);
+        ASSERT_LT(w, kTwoPi);
+    }
+}
