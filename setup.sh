@@ -24,8 +24,9 @@ packages=(cmake g++ ninja-build pkg-config libbox2d-dev libeigen3-dev libcgal-de
           nlohmann-json3-dev libstb-dev libcli11-dev fonts-dejavu-core
           xvfb xauth xdotool clang libclang-rt-14-dev
           python3-dev pybind11-dev python3-numpy ffmpeg libcairo2-dev)
-# Programs the tests and CI call by name (each from one of the packages above).
-programs=(cmake ninja c++ pkg-config xvfb-run xauth xdotool clang++ python3 ffmpeg ffprobe)
+# Programs the tests and CI call by name (each from one of the packages above). Python by its
+# full path: the module is built for Debian's interpreter, whatever python3 comes first on PATH.
+programs=(cmake ninja c++ pkg-config xvfb-run xauth xdotool clang++ /usr/bin/python3 ffmpeg ffprobe)
 case "$mode" in
   packages) printf '%s\n' "${packages[@]}"; exit 0 ;;
   programs) printf '%s\n' "${programs[@]}"; exit 0 ;;

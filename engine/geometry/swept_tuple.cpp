@@ -17,13 +17,6 @@ constexpr int kMaxCandidates = kMaxEnvelopeCircles * (kMaxEnvelopeCircles - 1);
 // Intervals shorter than this (rad) are rounding slivers between two nearly equal crossings.
 constexpr double kSliver = 1e-13;
 
-double wrap_angle(double a) {
-    a = std::fmod(a, kTwoPi);
-    if (a < 0.0) a += kTwoPi;
-    if (a >= kTwoPi) a = 0.0;
-    return a;
-}
-
 double circle_value(const Circle& c, double phi) {
     return c.r + c.c.x() * std::cos(phi) + c.c.y() * std::sin(phi);
 }
@@ -51,7 +44,7 @@ double sinusoid_min(double R, const Vec2& C, double s, double e, double& at) {
     }
     const double len = C.norm();
     if (len > 0.0) {
-        const double star = s + wrap_angle(std::atan2(-C.y(), -C.x()) - s);
+        const double star = s + wrap_2pi(std::atan2(-C.y(), -C.x()) - s);
         if (star <= e && R - len < best) {
             best = R - len;
             at = star;
@@ -103,8 +96,8 @@ int support_envelope(std::span<const Circle> circles, std::span<SupportArc> out)
             if (q <= -1.0 || q >= 1.0) continue;
             const double beta = std::atan2(d.y(), d.x());
             const double al = std::acos(q);
-            cand[nc++] = wrap_angle(beta + al);
-            cand[nc++] = wrap_angle(beta - al);
+            cand[nc++] = wrap_2pi(beta + al);
+            cand[nc++] = wrap_2pi(beta - al);
         }
     }
     auto argmax = [&](double phi) {
@@ -155,7 +148,7 @@ std::vector<SupportArc> support_envelope(std::span<const Circle> circles) {
 
 double envelope_value(std::span<const SupportArc> env, double phi) {
     if (env.empty()) return -std::numeric_limits<double>::infinity();
-    phi = wrap_angle(phi);
+    phi = wrap_2pi(phi);
     return circle_value(env[static_cast<std::size_t>(active_arc(env, phi))].circle, phi);
 }
 
@@ -179,7 +172,7 @@ double min_support_sum(std::span<const SupportArc> a, std::span<const SupportArc
         const double s = brk[i];
         const double e = i + 1 < n ? brk[i + 1] : brk[0] + kTwoPi;
         if (e <= s && n > 1) continue;
-        const double mid = wrap_angle(0.5 * (s + (n > 1 ? e : s + kTwoPi)));
+        const double mid = wrap_2pi(0.5 * (s + (n > 1 ? e : s + kTwoPi)));
         const Circle& ca = a[static_cast<std::size_t>(active_arc(a, mid))].circle;
         const Circle& cb = b[static_cast<std::size_t>(active_arc(b, mid))].circle;
         double at = s;
@@ -189,7 +182,7 @@ double min_support_sum(std::span<const SupportArc> a, std::span<const SupportArc
             best_at = at;
         }
     }
-    if (argmin) *argmin = wrap_angle(best_at);
+    if (argmin) *argmin = wrap_2pi(best_at);
     return best;
 }
 

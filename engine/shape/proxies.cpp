@@ -12,6 +12,7 @@
 #include <CGAL/Min_circle_2_traits_2.h>
 #include <CGAL/Min_ellipse_2.h>
 #include <CGAL/Min_ellipse_2_traits_2.h>
+#include <CGAL/Random.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <Eigen/Eigenvalues>
@@ -48,6 +49,13 @@ double scale_of(const std::vector<Vec2>& pts) {
     return s;
 }
 
+// The randomised insertion order of Min_circle_2 / Min_ellipse_2 comes from a generator of our
+// own with a fixed seed. CGAL's default generator is shared by the whole process and seeded from
+// the clock: the exact disc and ellipse are unique, but which support points represent them,
+// and so the last bits of the rounded ellipse, changed from run to run and with the shapes built
+// before -- and ERVO's trajectories with them.
+constexpr unsigned int kOrderSeed = 1;
+
 }  // namespace
 
 Circle min_enclosing_disc(const Polygon& outline) {
@@ -57,7 +65,8 @@ Circle min_enclosing_disc(const Polygon& outline) {
     std::vector<ExactK::Point_2> ex;
     ex.reserve(pts.size());
     for (const Vec2& p : pts) ex.emplace_back(p.x(), p.y());
-    CGAL::Min_circle_2<Traits> mc(ex.begin(), ex.end(), true);
+    CGAL::Random order(kOrderSeed);
+    CGAL::Min_circle_2<Traits> mc(ex.begin(), ex.end(), true, order);
     const auto& circ = mc.circle();
     Circle out;
     out.c = Vec2(CGAL::to_double(circ.center().x()), CGAL::to_double(circ.center().y()));
@@ -75,7 +84,8 @@ Ellipse min_enclosing_ellipse(const Polygon& outline) {
     std::vector<ExactK::Point_2> ex;
     ex.reserve(pts.size());
     for (const Vec2& p : pts) ex.emplace_back(p.x(), p.y());
-    CGAL::Min_ellipse_2<Traits> me(ex.begin(), ex.end(), true);
+    CGAL::Random order(kOrderSeed);
+    CGAL::Min_ellipse_2<Traits> me(ex.begin(), ex.end(), true, order);
     Ellipse out;
     if (me.ellipse().is_degenerate()) {  // collinear input: not a valid outline; use the disc
         const Circle d = min_enclosing_disc(outline);

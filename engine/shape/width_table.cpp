@@ -13,19 +13,6 @@ namespace matrvo {
 
 namespace {
 
-double wrap_2pi(double a) {
-    a = std::fmod(a, kTwoPi);
-    if (a < 0.0) a += kTwoPi;
-    if (a >= kTwoPi) a = 0.0;
-    return a;
-}
-
-// Into (-pi, pi].
-double wrap_pi(double a) {
-    a = wrap_2pi(a);
-    return a > kPi ? a - kTwoPi : a;
-}
-
 int active(std::span<const SupportArc> env, double phi) {
     int k = static_cast<int>(env.size()) - 1;
     for (int i = 0; i < static_cast<int>(env.size()); ++i)

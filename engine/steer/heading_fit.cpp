@@ -1,4 +1,5 @@
 #include "steer/heading_fit.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,14 +15,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Width above the minimum accepted as "slimmest" (m), so the target is an interval, not a point.
 constexpr double kSlimSlack = 0.02;
-
-// Into [-pi, pi) through fmod: one rounding, unlike geometry/angles.hpp's exact wrap_pi; kept
-// so that the fitted headings stay what they were.
-double wrap_pi_fmod(double a) {
-    a = std::fmod(a + M_PI, kTwoPi);
-    if (a < 0.0) a += kTwoPi;
-    return a - M_PI;
-}
 
 // Restricts [t0, t1] to where a + t (b - a) <= c.
 void clip_below(double a, double b, double c, double& t0, double& t1) {
@@ -208,7 +201,7 @@ HeadingFitResult heading_fit(const FitAgent& agent, std::span<const FitPiece> pi
             res.target = agent.heading + *d;
     }
     const double limit = params.max_turn_rate * dt;
-    double delta = std::clamp(wrap_pi_fmod(res.target - agent.heading), -limit, limit);
+    double delta = std::clamp(wrap_pi(res.target - agent.heading), -limit, limit);
     if (delta == 0.0) return res;
     for (int k = 0; k <= params.halvings; ++k, delta *= 0.5) {
         if (turn_is_clear(agent.tuple_c0, agent.tuple_c1, agent.position, agent.heading,

@@ -1,4 +1,5 @@
 #include "steer/heading_fit_frame.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,7 @@ void gather_pieces(const ConstraintFrame& f, std::uint32_t a,
     for (std::size_t n = 0; n < neighbours.size(); ++n) {
         const std::uint32_t b = neighbours[n];
         const double turn = n < neighbour_turn_rate.size()
-                                ? std::min(neighbour_turn_rate[n] * f.dt, 0.5 * M_PI)
+                                ? std::min(neighbour_turn_rate[n] * f.dt, 0.5 * kPi)
                                 : 0.0;
         for (std::uint32_t t = f.tuple_begin[b]; t < f.tuple_begin[b + 1]; ++t)
             pieces.push_back({f.t0[t], f.t1[t], f.vel[b], true, f.pos[b], turn});
@@ -52,9 +53,9 @@ double fit_heading(const ConstraintFrame& f, std::uint32_t a,
     agent.velocity = v;
     agent.travel = preferred;
     // The rest heading as the equivalent angle nearest to the current heading.
-    agent.rest_heading = f.heading[a] + std::remainder(rest_heading - f.heading[a], 2 * M_PI);
+    agent.rest_heading = f.heading[a] + wrap_pi(rest_heading - f.heading[a]);
     const HeadingFitResult r = heading_fit(agent, pieces, f.dt, params, scratch.fit);
-    return std::remainder(r.heading, 2 * M_PI);
+    return wrap_pi(r.heading);
 }
 
 double checked_turn(const ConstraintFrame& f, std::uint32_t a,
@@ -70,7 +71,7 @@ double checked_turn(const ConstraintFrame& f, std::uint32_t a,
     for (int i = 0; i <= halvings; ++i, delta *= 0.5)
         if (turn_is_clear(k.tuple_c0, k.tuple_c1, f.pos[a], f.heading[a], f.heading[a] + delta, v,
                           f.dt, scratch.pieces, 0.0))
-            return std::remainder(f.heading[a] + delta, 2 * M_PI);
+            return wrap_pi(f.heading[a] + delta);
     return f.heading[a];
 }
 

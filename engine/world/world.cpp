@@ -24,11 +24,6 @@ constexpr double kRouteMargin = 0.3;
 
 constexpr double kDefaultDensity = 100.0;  // kg/m^2 when a shape gives no mass
 
-double wrap_angle(double a) {
-    a = std::fmod(a + kPi, 2.0 * kPi);
-    if (a < 0.0) a += 2.0 * kPi;
-    return a - kPi;
-}
 
 void add_fixtures(b2Body* body, const std::vector<Polygon>& pieces, double density) {
     for (const Polygon& piece : pieces) {
@@ -215,7 +210,7 @@ void World::step() {
         auto* body = static_cast<b2Body*>(agents_[i].body);
         const Vec2 v = sim_->new_velocity(agents_[i].id);
         const double angle = body->GetAngle();
-        const double turn = wrap_angle(sim_->new_heading(agents_[i].id) - angle);
+        const double turn = wrap_pi(sim_->new_heading(agents_[i].id) - angle);
         const b2Vec2 lc = body->GetLocalCenter();
         const Vec2 vc = v + swing(Vec2(lc.x, lc.y), angle, angle + turn) / dt;
         body->SetLinearVelocity(b2Vec2(static_cast<float>(vc.x()), static_cast<float>(vc.y())));

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <random>
 
 #include "geometry/circumcircle.hpp"
 #include "matrvo/polygon.hpp"
+#include "matrvo/shape_file.hpp"
 #include "shape/proxies.hpp"
 #include "test_ctmat_shapes.hpp"
 
@@ -95,6 +97,42 @@ TEST(Proxies, EllipseContainsIsTightAndBeatsOtherEllipses) {
             }
             EXPECT_GE(f.a * f.b * s * s, e.a * e.b * (1 - 1e-9)) << n;  // scaled to enclose
         }
+    }
+}
+
+}  // namespace
+}  // namespace matrvo
+
+namespace matrvo {
+namespace {
+
+// The minimum enclosing disc and ellipse of an outline are the same bits however many other
+// shapes were built before and in whichever process: their randomised construction draws on a
+// generator of its own with a fixed seed (CGAL's default one is shared and seeded from the
+// clock, which made ERVO's trajectories change from run to run).
+TEST(Proxies, DiscAndEllipseDoNotDependOnWhatWasBuiltBefore) {
+    std::vector<Polygon> outlines;
+    for (const auto& entry : std::filesystem::directory_iterator(
+             std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes"))
+        outlines.push_back(load_shape_file(entry.path()).vertices);
+    for (const auto& [name, outline] : testshapes::hand_shapes()) outlines.push_back(outline);
+    ASSERT_GT(outlines.size(), 10u);
+    std::vector<Ellipse> first_e;
+    std::vector<Circle> first_d;
+    for (const Polygon& o : outlines) {
+        first_e.push_back(min_enclosing_ellipse(o));
+        first_d.push_back(min_enclosing_disc(o));
+    }
+    // Again in reverse order, each after all the others were built once more.
+    for (std::size_t k = outlines.size(); k-- > 0;) {
+        const Ellipse e = min_enclosing_ellipse(outlines[k]);
+        const Circle d = min_enclosing_disc(outlines[k]);
+        EXPECT_EQ(e.c, first_e[k].c) << k;
+        EXPECT_EQ(e.a, first_e[k].a) << k;
+        EXPECT_EQ(e.b, first_e[k].b) << k;
+        EXPECT_EQ(e.angle, first_e[k].angle) << k;
+        EXPECT_EQ(d.c, first_d[k].c) << k;
+        EXPECT_EQ(d.r, first_d[k].r) << k;
     }
 }
 

@@ -129,14 +129,6 @@ TEST_P(GoldenTrajectory, HashMatchesTheCommittedOne) {
         write_file_atomically(kGoldenFile, j.dump(2) + "\n");
         return;
     }
-    // ERVO's trajectories differ between processes (not between thread counts): two values
-    // alternate from run to run for hallway and antipodal_mixed, so something in the ervo path
-    // depends on memory contents or addresses. Until that is found, only 1 vs 2 threads (above)
-    // is checked for ervo.
-    if (c.method == Method::ervo) {
-        RecordProperty("golden", "not compared: ervo differs between processes");
-        return;
-    }
     const nlohmann::json j = read_golden();
     ASSERT_TRUE(j.contains("hashes") && j["hashes"].contains(key))
         << "no golden hash for " << key << " in " << kGoldenFile.string()
