@@ -11,7 +11,9 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The angle in [-pi, pi] equal to `a` modulo 2 pi, computed exactly (IEEE remainder: no rounding
 // at all, so an angle already in range comes back unchanged, bit for bit).
-inline double wrap_pi(double a) { return std::remainder(a, kTwoPi); }
+inline double wrap_pi(double a) {
+    return std::remainder(a, kTwoPi);
+}
 
 // The angle in [0, 2 pi) equal to `a` modulo 2 pi (one rounding, for negative input).
 inline double wrap_2pi(double a) {

@@ -13,9 +13,8 @@ void BroadPhase::pairs(const std::vector<Vec2>& centres, const std::vector<doubl
     order_.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) order_[static_cast<std::size_t>(i)] = i;
     auto lo = [&](int i) { return centres[i].x() - radii[i]; };
-    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-        return lo(a) < lo(b) || (lo(a) == lo(b) && a < b);
-    });
+    std::sort(order_.begin(), order_.end(),
+              [&](int a, int b) { return lo(a) < lo(b) || (lo(a) == lo(b) && a < b); });
     for (int s = 0; s < n; ++s) {
         const int i = order_[s];
         // The sweep only stops the scan; the squared-distance test below decides. Both sides of

@@ -201,7 +201,8 @@ bool circle_hull(std::span<const Circle> in, CircleHull& out) {
             double turn = ccw_pseudo_angle(normal, nj);
             if (turn > 4.0 - 1e-12) turn = 0.0;
             const double len = (cs[j].c - cs[cur].c).squaredNorm();
-            if (turn < best_turn - 1e-12 || (std::abs(turn - best_turn) <= 1e-12 && len > best_len)) {
+            if (turn < best_turn - 1e-12 ||
+                (std::abs(turn - best_turn) <= 1e-12 && len > best_len)) {
                 best = j;
                 best_turn = turn;
                 best_len = len;

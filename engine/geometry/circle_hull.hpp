@@ -66,7 +66,7 @@ Vec2 outer_tangent_normal(const Circle& a, const Circle& b);
 
 template <int N>
 class CircleHullN {
-public:
+  public:
     static constexpr int kCapacity = N;
 
     CircleHullN() = default;
@@ -78,7 +78,9 @@ public:
     std::span<const Circle> circles() const { return {c_.data(), static_cast<size_t>(n_)}; }
     CircleHullView view() const { return {c_.data(), nrm_.data(), n_}; }
     double support(const Vec2& n) const { return view().support(n); }
-    bool contains(const Vec2& p, double tol = 0.0) const { return signed_distance(view(), p) <= tol; }
+    bool contains(const Vec2& p, double tol = 0.0) const {
+        return signed_distance(view(), p) <= tol;
+    }
 
     void clear() { n_ = 0; }
     // Appends a boundary circle and the normal of the segment that leaves it. The caller keeps the
@@ -105,7 +107,7 @@ public:
         }
     }
 
-private:
+  private:
     std::array<Circle, N> c_{};
     std::array<Vec2, N> nrm_{};
     int n_ = 0;
@@ -113,8 +115,8 @@ private:
 
 inline constexpr int kCircleHullCapacity = 64;
 using CircleHull = CircleHullN<kCircleHullCapacity>;
-using TupleHull = CircleHullN<2>;   // a CTMAT tuple or a disc
-using TupleSum = CircleHullN<4>;    // Minkowski sum of two tuples
+using TupleHull = CircleHullN<2>;  // a CTMAT tuple or a disc
+using TupleSum = CircleHullN<4>;   // Minkowski sum of two tuples
 
 // Convex hull of arbitrary circles (radius >= 0). Circles contained in others or in the hull are
 // dropped. Returns false (and leaves `out` empty) if the input is empty, holds non-finite values

@@ -17,7 +17,7 @@ std::vector<Polygon> convex_decomposition(const Polygon& outline,
                                           int max_vertices = kMaxPieceVertices);
 
 // Helpers exposed for tests and for callers that need them.
-double piece_signed_area(const Polygon& p);              // > 0 for counter-clockwise
+double piece_signed_area(const Polygon& p);                  // > 0 for counter-clockwise
 bool is_convex_piece(const Polygon& p, double eps = 1e-12);  // strictly convex-or-flat, CCW
 // Fan split of a convex CCW polygon into convex pieces of at most max_vertices vertices.
 std::vector<Polygon> split_convex(const Polygon& convex, int max_vertices);

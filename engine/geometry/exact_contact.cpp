@@ -64,7 +64,9 @@ double convex_separation(const Polygon& a, const Polygon& b) {
     return std::max(edge_separation(a, b), edge_separation(b, a));
 }
 
-bool convex_overlap(const Polygon& a, const Polygon& b) { return convex_separation(a, b) <= 0.0; }
+bool convex_overlap(const Polygon& a, const Polygon& b) {
+    return convex_separation(a, b) <= 0.0;
+}
 
 double convex_time_of_impact(const Polygon& a, const Polygon& b, const Vec2& d) {
     assert(a.size() <= kMaxConvexVertices && b.size() <= kMaxConvexVertices);
@@ -112,8 +114,8 @@ double outlines_time_of_impact(std::span<const Polygon> a, std::span<const Polyg
     return best;
 }
 
-bool outlines_collide_within(std::span<const Polygon> a, const Vec2& va,
-                             std::span<const Polygon> b, const Vec2& vb, double tau) {
+bool outlines_collide_within(std::span<const Polygon> a, const Vec2& va, std::span<const Polygon> b,
+                             const Vec2& vb, double tau) {
     return outlines_time_of_impact(a, b, (va - vb) * tau) <= 1.0;
 }
 

@@ -8,7 +8,7 @@
 namespace matrvo {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, std::string field, std::string reason)
         : std::runtime_error(format(file, field, reason)),
           file_(std::move(file)),
@@ -19,7 +19,7 @@ public:
     const std::string& field() const { return field_; }
     const std::string& reason() const { return reason_; }
 
-private:
+  private:
     static std::string format(const std::string& file, const std::string& field,
                               const std::string& reason) {
         std::string s = file.empty() ? std::string("<input>") : file;

@@ -55,8 +55,8 @@ inline constexpr int kMaxHorizonBackoff = 20;        // halvings of the horizon
 inline constexpr int kMaxTuples = 1000;              // CTMAT tuple cap (max_tuples, --tuples)
 
 // ---- command line ---------------------------------------------------------------------------
-inline constexpr int kMaxThreads = 256;            // steering threads (--threads)
-inline constexpr int kMaxRepeat = 10000;           // frames of `shot --repeat`
+inline constexpr int kMaxThreads = 256;   // steering threads (--threads)
+inline constexpr int kMaxRepeat = 10000;  // frames of `shot --repeat`
 // Boundary samples of one outline for `ctmat --spacing S` (perimeter / S): the CTMAT build grows
 // faster than linearly in them (2900 samples of the bus: 9 s).
 inline constexpr int kMaxBoundarySamples = 2000;

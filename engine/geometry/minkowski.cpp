@@ -53,9 +53,11 @@ bool merge(const CircleHullView& b, const CircleHullView& a, Out& out) {
     constexpr int kMax = 2 * kCircleHullCapacity;
     std::array<double, kMax> ab, aa;  // uninitialised: only [0, nb) and [0, na) are used
     if (nb > kMax || na > kMax) return false;
-    edge_angles(ref, nb, [&](int t) { return b.normal[t]; }, ab.data());
+    edge_angles(
+        ref, nb, [&](int t) { return b.normal[t]; }, ab.data());
     ab[nb - 1] = 4.0;
-    edge_angles(ref, na, [&](int t) { return Vec2(-a.normal[(i0 + t) % na]); }, aa.data());
+    edge_angles(
+        ref, na, [&](int t) { return Vec2(-a.normal[(i0 + t) % na]); }, aa.data());
     int jb = 0, ia = 0;
     while (jb < nb || ia < na) {
         const double tb = jb < nb ? ab[jb] : std::numeric_limits<double>::infinity();
@@ -86,7 +88,8 @@ bool shifted(const CircleHullView& b, const CircleHullView& a, Out& out) {
     if (b.size + a.size - 1 > out.kCapacity) return false;
     if (a.size == 1) {
         for (int j = 0; j < b.size; ++j)
-            out.push(Circle{b.circle[j].c - a.circle[0].c, b.circle[j].r + a.circle[0].r}, b.normal[j]);
+            out.push(Circle{b.circle[j].c - a.circle[0].c, b.circle[j].r + a.circle[0].r},
+                     b.normal[j]);
     } else {
         for (int i = 0; i < a.size; ++i)
             out.push(Circle{b.circle[0].c - a.circle[i].c, b.circle[0].r + a.circle[i].r},

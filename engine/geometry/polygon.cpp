@@ -100,11 +100,14 @@ double signed_area(const Polygon& poly) {
     return 0.5 * twice;
 }
 
-bool is_counter_clockwise(const Polygon& poly) { return signed_area(poly) > 0.0; }
+bool is_counter_clockwise(const Polygon& poly) {
+    return signed_area(poly) > 0.0;
+}
 
 double perimeter(const Polygon& poly) {
     double s = 0.0;
-    for (std::size_t i = 0; i < poly.size(); ++i) s += (poly[(i + 1) % poly.size()] - poly[i]).norm();
+    for (std::size_t i = 0; i < poly.size(); ++i)
+        s += (poly[(i + 1) % poly.size()] - poly[i]).norm();
     return s;
 }
 
@@ -150,7 +153,9 @@ std::optional<EdgePair> find_self_intersection(const Polygon& poly) {
         if (!best || e.first < best->first || (e.first == best->first && e.second < best->second))
             best = e;
     };
-    auto vtx = [&](int k) -> const Vec2& { return poly[static_cast<std::size_t>(((k % n) + n) % n)]; };
+    auto vtx = [&](int k) -> const Vec2& {
+        return poly[static_cast<std::size_t>(((k % n) + n) % n)];
+    };
 
     // Adjacent edges k-1 and k share vertex k.
     for (int k = 0; k < n; ++k)
@@ -161,9 +166,8 @@ std::optional<EdgePair> find_self_intersection(const Polygon& poly) {
     std::iota(order.begin(), order.end(), 0);
     auto xmin = [&](int e) { return std::min(vtx(e).x(), vtx(e + 1).x()); };
     auto xmax = [&](int e) { return std::max(vtx(e).x(), vtx(e + 1).x()); };
-    std::sort(order.begin(), order.end(), [&](int p, int q) {
-        return xmin(p) < xmin(q) || (xmin(p) == xmin(q) && p < q);
-    });
+    std::sort(order.begin(), order.end(),
+              [&](int p, int q) { return xmin(p) < xmin(q) || (xmin(p) == xmin(q) && p < q); });
     for (std::size_t s = 0; s < order.size(); ++s) {
         const int i = order[s];
         const double ylo = std::min(vtx(i).y(), vtx(i + 1).y());

@@ -22,7 +22,9 @@ double circle_value(const Circle& c, double phi) {
 }
 
 // Circle i never exceeds circle j (as sinusoids): r_i + |c_i - c_j| <= r_j.
-bool dominated(const Circle& i, const Circle& j) { return (i.c - j.c).norm() + i.r <= j.r; }
+bool dominated(const Circle& i, const Circle& j) {
+    return (i.c - j.c).norm() + i.r <= j.r;
+}
 
 // Index of the arc active at phi in an envelope sorted by begin.
 int active_arc(std::span<const SupportArc> env, double phi) {

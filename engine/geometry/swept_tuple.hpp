@@ -19,11 +19,10 @@
 #include <span>
 #include <vector>
 
-#include "matrvo/types.hpp"
 #include "geometry/angles.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
-
 
 // One arc of a support envelope: `circle` is extreme for the outward normals from angle `begin`
 // (in [0, 2pi)) counter-clockwise up to the next arc's begin; the last arc wraps to the first.

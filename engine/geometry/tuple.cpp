@@ -83,8 +83,10 @@ std::optional<Interval> quad_interval(const std::array<Vec2, 4>& q, const Vec2& 
             continue;
         }
         const double sr = -f0 / fd;
-        if (fd > 0.0) lo = std::max(lo, sr);
-        else hi = std::min(hi, sr);
+        if (fd > 0.0)
+            lo = std::max(lo, sr);
+        else
+            hi = std::min(hi, sr);
         if (lo > hi) return std::nullopt;
     }
     return Interval{lo, hi};
@@ -145,8 +147,10 @@ std::optional<Interval> tuple_segment_interval(const Tuple& t0, const Vec2& p, c
     std::optional<Interval> out;
     auto merge = [&out](const std::optional<Interval>& iv) {
         if (!iv) return;
-        if (!out) out = iv;
-        else out = Interval{std::min(out->lo, iv->lo), std::max(out->hi, iv->hi)};
+        if (!out)
+            out = iv;
+        else
+            out = Interval{std::min(out->lo, iv->lo), std::max(out->hi, iv->hi)};
     };
     merge(disc_interval(t.a, p, dir));
     merge(disc_interval(t.b, p, dir));
@@ -154,8 +158,7 @@ std::optional<Interval> tuple_segment_interval(const Tuple& t0, const Vec2& p, c
     return out;
 }
 
-bool tuples_cover_segment(std::span<const Tuple> tuples, const Vec2& p, const Vec2& q,
-                          double tol) {
+bool tuples_cover_segment(std::span<const Tuple> tuples, const Vec2& p, const Vec2& q, double tol) {
     // Small fixed buffer on the stack for the common case; falls back to a vector.
     std::vector<Interval> ivs;
     ivs.reserve(tuples.size());
@@ -165,7 +168,8 @@ bool tuples_cover_segment(std::span<const Tuple> tuples, const Vec2& p, const Ve
             ivs.push_back(*iv);
         }
     }
-    std::sort(ivs.begin(), ivs.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+    std::sort(ivs.begin(), ivs.end(),
+              [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
     double reach = 0.0;
     for (const Interval& iv : ivs) {
         if (iv.lo > reach) return false;
@@ -194,9 +198,12 @@ Vec2 tuple_outward_normal(const Tuple& t, const Vec2& p) {
     const double y = std::abs(yr);
     const double lambda = x * f.k - y * f.s;
     Vec2 local;
-    if (lambda < 0.0) local = Vec2(x, y);
-    else if (lambda > f.d * f.k) local = Vec2(x - f.d, y);
-    else local = Vec2(f.s, f.k);
+    if (lambda < 0.0)
+        local = Vec2(x, y);
+    else if (lambda > f.d * f.k)
+        local = Vec2(x - f.d, y);
+    else
+        local = Vec2(f.s, f.k);
     if (local.norm() == 0.0) local = Vec2(-1.0, 0.0);
     local.normalize();
     if (yr < 0.0) local.y() = -local.y();
@@ -271,7 +278,8 @@ std::vector<Vec2> tuple_boundary_crossings(const Tuple& a, const Tuple& b) {
     const double tol = 1e-9 * std::max(scale, 1e-300);
     std::vector<Vec2> out;
     for (const Vec2& p : cand) {
-        if (std::abs(tuple_signed_distance(a, p)) <= tol && std::abs(tuple_signed_distance(b, p)) <= tol)
+        if (std::abs(tuple_signed_distance(a, p)) <= tol &&
+            std::abs(tuple_signed_distance(b, p)) <= tol)
             out.push_back(p);
     }
     return out;
@@ -354,7 +362,8 @@ double tuples_union_area(std::span<const Tuple> tuples, int rows) {
             }
             if (lo <= hi) ivs.push_back({lo, hi});
         }
-        std::sort(ivs.begin(), ivs.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+        std::sort(ivs.begin(), ivs.end(),
+                  [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
         double run_lo = 0.0, run_hi = -INFINITY, len = 0.0;
         for (const Interval& iv : ivs) {
             if (iv.lo > run_hi) {

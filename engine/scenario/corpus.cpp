@@ -12,9 +12,9 @@
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "matrvo/scenario.hpp"
+#include "matrvo/shape_file.hpp"
 #include "scenario/split_mix.hpp"
 #include "shape/proxies.hpp"
-#include "matrvo/shape_file.hpp"
 
 namespace matrvo {
 namespace {

@@ -11,7 +11,6 @@
 namespace matrvo {
 namespace {
 
-
 ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k, const Vec2& p,
                          const Vec2& goal) {
     ScenarioAgent a;
@@ -52,7 +51,8 @@ void two_streams(const Generator& g, const AgentParams& d, std::vector<ScenarioA
             const Vec2 p = g.center - g.offset * dir - col * g.spacing * dir +
                            (row - 0.5 * (rows - 1)) * g.spacing * side;
             // The whole block travels past the crossing: its last column ends `offset` beyond it.
-            out.push_back(make_agent(g, d, k++, p, p + (2.0 * g.offset + (cols - 1) * g.spacing) * dir));
+            out.push_back(
+                make_agent(g, d, k++, p, p + (2.0 * g.offset + (cols - 1) * g.spacing) * dir));
         }
     }
 }
@@ -121,8 +121,9 @@ void box(const Generator& g, const AgentParams& d, const ShapeSet& shapes, std::
             ok = placed.clear(p, r);
         }
         if (!ok || g.max.x() - g.min.x() < 2 * r || g.max.y() - g.min.y() < 2 * r)
-            throw InputError(file, where, "box too small to place " + std::to_string(g.count) +
-                                              " agents without overlap");
+            throw InputError(
+                file, where,
+                "box too small to place " + std::to_string(g.count) + " agents without overlap");
         placed.add(p, r);
         out.push_back(make_agent(g, d, k, p, p + (g.goal_min - g.min)));
     }
@@ -141,10 +142,18 @@ std::vector<ScenarioAgent> expand_generator(const Generator& g, const AgentParam
     if (g.shapes.empty()) throw InputError(file, where + "/shapes", "needs at least one shape");
     std::vector<ScenarioAgent> out;
     switch (g.kind) {
-        case GeneratorKind::ring: ring(g, defaults, out); break;
-        case GeneratorKind::two_streams: two_streams(g, defaults, out); break;
-        case GeneratorKind::lattice: lattice(g, defaults, out); break;
-        case GeneratorKind::box: box(g, defaults, shapes, seed, file, where, out); break;
+        case GeneratorKind::ring:
+            ring(g, defaults, out);
+            break;
+        case GeneratorKind::two_streams:
+            two_streams(g, defaults, out);
+            break;
+        case GeneratorKind::lattice:
+            lattice(g, defaults, out);
+            break;
+        case GeneratorKind::box:
+            box(g, defaults, shapes, seed, file, where, out);
+            break;
     }
     return out;
 }

@@ -10,16 +10,16 @@
 #include <system_error>
 
 #include "geometry/atomic_file.hpp"
+#include "geometry/convex_decomposition.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
-#include "matrvo/generators.hpp"
-#include "matrvo/shape_file.hpp"
 #include "matrvo/broad_phase.hpp"
-#include "geometry/convex_decomposition.hpp"
 #include "matrvo/exact_contact.hpp"
+#include "matrvo/generators.hpp"
 #include "matrvo/polygon.hpp"
+#include "matrvo/shape_file.hpp"
 
 namespace matrvo {
 namespace {
@@ -95,11 +95,12 @@ struct Reader {
         if (!fits) fail(p, "out of range (" + std::to_string(lo) + ".." + std::to_string(hi) + ")");
         return static_cast<int>(j.get<long long>());
     }
-    double at_least(const json& obj, const char* key, const std::string& path, double lo,
-                    double hi, double dflt) const {
+    double at_least(const json& obj, const char* key, const std::string& path, double lo, double hi,
+                    double dflt) const {
         const double v = number(obj, key, path, dflt);
         if (!(v >= lo && v <= hi))
-            fail(path + "/" + key, "out of range (" + json(lo).dump() + ".." + json(hi).dump() + ")");
+            fail(path + "/" + key,
+                 "out of range (" + json(lo).dump() + ".." + json(hi).dump() + ")");
         return v;
     }
     bool boolean(const json& obj, const char* key, const std::string& path, bool dflt) const {
@@ -146,13 +147,14 @@ AgentParams parse_params(const Reader& r, const json& j, const std::string& path
     p.brake_decel =
         r.positive(j, "brake_decel", path, base.brake_decel, limits::kMaxBrakeDecel, "m/s^2");
     if (j.contains("heading_policy"))
-        p.heading_policy = parse_policy(r, r.string(j, "heading_policy", path, ""),
-                                        path + "/heading_policy");
+        p.heading_policy =
+            parse_policy(r, r.string(j, "heading_policy", path, ""), path + "/heading_policy");
     return p;
 }
 
-#define MATRVO_PARAM_KEYS "max_speed", "pref_speed", "responsibility", "goal_radius", \
-                          "max_turn_rate", "heading_policy", "brake_decel"
+#define MATRVO_PARAM_KEYS                                                                          \
+    "max_speed", "pref_speed", "responsibility", "goal_radius", "max_turn_rate", "heading_policy", \
+        "brake_decel"
 
 std::vector<Vec2> parse_via(const Reader& r, const json& j, const std::string& path) {
     std::vector<Vec2> out;
@@ -219,8 +221,9 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
         g.center = r.vec2(j, "center", path, Vec2::Zero());
         g.radius = r.positive(j, "radius", path, 0.0, limits::kMaxCoordinate, "m");
     } else if (type == "two_streams") {
-        r.expect_object(j, path,
-                        {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params", "via"});
+        r.expect_object(
+            j, path,
+            {"type", "shapes", "count", "center", "spacing", "offset", "rows", "params", "via"});
         g.kind = GeneratorKind::two_streams;
         g.count = r.integer(j, "count", path, 0, 2, limits::kMaxAgents);
         g.center = r.vec2(j, "center", path, Vec2::Zero());
@@ -238,7 +241,8 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
         g.spacing = r.positive(j, "spacing", path, 0.0, limits::kMaxCoordinate, "m");
         g.goal_offset = r.vec2(j, "goal_offset", path);
     } else if (type == "box") {
-        r.expect_object(j, path, {"type", "shapes", "count", "min", "max", "goal_min", "params", "via"});
+        r.expect_object(j, path,
+                        {"type", "shapes", "count", "min", "max", "goal_min", "params", "via"});
         g.kind = GeneratorKind::box;
         g.count = r.integer(j, "count", path, 0, 1, limits::kMaxAgents);
         g.min = r.vec2(j, "min", path);
@@ -247,12 +251,13 @@ Generator parse_generator(const Reader& r, const json& j, const std::string& pat
         if (!(g.max.x() > g.min.x() && g.max.y() > g.min.y()))
             r.fail(path + "/max", "must be above and right of min");
     } else {
-        r.fail(path + "/type", "unknown generator '" + type +
-                                   "' (expected ring, two_streams, lattice, box)");
+        r.fail(path + "/type",
+               "unknown generator '" + type + "' (expected ring, two_streams, lattice, box)");
     }
     g.shapes = parse_shapes(r, j, path);
     g.via = parse_via(r, j, path);
-    if (g.kind != GeneratorKind::lattice && !j.contains("count")) r.fail(path + "/count", "missing");
+    if (g.kind != GeneratorKind::lattice && !j.contains("count"))
+        r.fail(path + "/count", "missing");
     return g;
 }
 
@@ -270,12 +275,17 @@ Obstacle parse_obstacle(const Reader& r, const json& j, const std::string& path)
 
 // ----------------------------------------------------------------------------- writing ----
 
-json to_json(const Vec2& v) { return json::array({v.x(), v.y()}); }
+json to_json(const Vec2& v) {
+    return json::array({v.x(), v.y()});
+}
 
 json params_json(const AgentParams& p) {
-    return json{{"max_speed", p.max_speed},         {"pref_speed", p.pref_speed},
-                {"responsibility", p.responsibility}, {"goal_radius", p.goal_radius},
-                {"max_turn_rate", p.max_turn_rate},   {"brake_decel", p.brake_decel},
+    return json{{"max_speed", p.max_speed},
+                {"pref_speed", p.pref_speed},
+                {"responsibility", p.responsibility},
+                {"goal_radius", p.goal_radius},
+                {"max_turn_rate", p.max_turn_rate},
+                {"brake_decel", p.brake_decel},
                 {"heading_policy", std::string(heading_policy_name(p.heading_policy))}};
 }
 
@@ -289,19 +299,28 @@ json generator_json(const Generator& g) {
     json j{{"type", std::string(generator_kind_name(g.kind))}, {"shapes", g.shapes}};
     switch (g.kind) {
         case GeneratorKind::ring:
-            j["count"] = g.count; j["center"] = to_json(g.center); j["radius"] = g.radius;
+            j["count"] = g.count;
+            j["center"] = to_json(g.center);
+            j["radius"] = g.radius;
             break;
         case GeneratorKind::two_streams:
-            j["count"] = g.count; j["center"] = to_json(g.center); j["spacing"] = g.spacing;
+            j["count"] = g.count;
+            j["center"] = to_json(g.center);
+            j["spacing"] = g.spacing;
             j["offset"] = g.offset;
             if (g.rows > 0) j["rows"] = g.rows;
             break;
         case GeneratorKind::lattice:
-            j["rows"] = g.rows; j["cols"] = g.cols; j["origin"] = to_json(g.origin);
-            j["spacing"] = g.spacing; j["goal_offset"] = to_json(g.goal_offset);
+            j["rows"] = g.rows;
+            j["cols"] = g.cols;
+            j["origin"] = to_json(g.origin);
+            j["spacing"] = g.spacing;
+            j["goal_offset"] = to_json(g.goal_offset);
             break;
         case GeneratorKind::box:
-            j["count"] = g.count; j["min"] = to_json(g.min); j["max"] = to_json(g.max);
+            j["count"] = g.count;
+            j["min"] = to_json(g.min);
+            j["max"] = to_json(g.max);
             j["goal_min"] = to_json(g.goal_min);
             break;
     }
@@ -352,24 +371,30 @@ void check_generated(const ScenarioAgent& a, const std::string& file, const std:
     if (a.goal) check(*a.goal, "/goal");
 }
 
-
 }  // namespace
 
 std::string_view heading_policy_name(HeadingPolicy p) {
     switch (p) {
-        case HeadingPolicy::fixed: return "fixed";
-        case HeadingPolicy::velocity: return "velocity";
-        case HeadingPolicy::fit: return "fit";
+        case HeadingPolicy::fixed:
+            return "fixed";
+        case HeadingPolicy::velocity:
+            return "velocity";
+        case HeadingPolicy::fit:
+            return "fit";
     }
     return "fixed";
 }
 
 std::string_view generator_kind_name(GeneratorKind k) {
     switch (k) {
-        case GeneratorKind::ring: return "ring";
-        case GeneratorKind::two_streams: return "two_streams";
-        case GeneratorKind::lattice: return "lattice";
-        case GeneratorKind::box: return "box";
+        case GeneratorKind::ring:
+            return "ring";
+        case GeneratorKind::two_streams:
+            return "two_streams";
+        case GeneratorKind::lattice:
+            return "lattice";
+        case GeneratorKind::box:
+            return "box";
     }
     return "ring";
 }
@@ -387,9 +412,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e999)
         throw InputError(file, "/", std::string("invalid JSON: ") + e.what());
     }
-    r.expect_object(j, "", {"name", "description", "shapes_dir", "method", "params", "seed",
-                            "duration", "max_steps", "agent_defaults", "agents", "generators",
-                            "obstacles"});
+    r.expect_object(j, "",
+                    {"name", "description", "shapes_dir", "method", "params", "seed", "duration",
+                     "max_steps", "agent_defaults", "agents", "generators", "obstacles"});
     Scenario s;
     s.name = r.string(j, "name", "", "");
     s.description = r.string(j, "description", "", "");
@@ -400,18 +425,33 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     s.params.method = *m;
     if (j.contains("params")) {
         const json& p = j["params"];
-        r.expect_object(p, "/params", {"tau", "tau_obstacle", "neighbour_dist", "max_neighbours",
-                                       "time_step", "max_tuples", "ctmat_margin", "ctmat_margin_time",
-                                       "horizon_backoff", "sidestep", "via_radius", "liveness",
-                                       "liveness_window", "liveness_stall_distance",
-                                       "liveness_turn_rate", "liveness_max_turn",
-                                       "liveness_priority_gain", "liveness_park_gain",
-                                       "liveness_free_tolerance", "liveness_near_goal"});
+        r.expect_object(p, "/params",
+                        {"tau",
+                         "tau_obstacle",
+                         "neighbour_dist",
+                         "max_neighbours",
+                         "time_step",
+                         "max_tuples",
+                         "ctmat_margin",
+                         "ctmat_margin_time",
+                         "horizon_backoff",
+                         "sidestep",
+                         "via_radius",
+                         "liveness",
+                         "liveness_window",
+                         "liveness_stall_distance",
+                         "liveness_turn_rate",
+                         "liveness_max_turn",
+                         "liveness_priority_gain",
+                         "liveness_park_gain",
+                         "liveness_free_tolerance",
+                         "liveness_near_goal"});
         using namespace limits;
         s.params.tau = r.positive(p, "tau", "/params", s.params.tau, kMaxHorizon, "s");
-        s.params.tau_obstacle = r.positive(p, "tau_obstacle", "/params", s.params.tau_obstacle, kMaxHorizon, "s");
-        s.params.neighbour_dist =
-            r.positive(p, "neighbour_dist", "/params", s.params.neighbour_dist, kMaxNeighbourDist, "m");
+        s.params.tau_obstacle =
+            r.positive(p, "tau_obstacle", "/params", s.params.tau_obstacle, kMaxHorizon, "s");
+        s.params.neighbour_dist = r.positive(p, "neighbour_dist", "/params",
+                                             s.params.neighbour_dist, kMaxNeighbourDist, "m");
         s.params.max_neighbours =
             r.integer(p, "max_neighbours", "/params", s.params.max_neighbours, 0, kMaxNeighbours);
         s.time_step = r.positive(p, "time_step", "/params", s.time_step, kMaxTimeStep, "s");
@@ -421,10 +461,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         s.max_tuples = r.integer(p, "max_tuples", "/params", s.max_tuples, 0, kMaxTuples);
         s.params.ctmat_margin =
             r.non_negative(p, "ctmat_margin", "/params", s.params.ctmat_margin, kMaxMargin, "m");
-        s.params.ctmat_margin_time = r.non_negative(p, "ctmat_margin_time", "/params", s.params.ctmat_margin_time,
-                                             kMaxHorizon, "s");
-        s.params.horizon_backoff =
-            r.integer(p, "horizon_backoff", "/params", s.params.horizon_backoff, 0, kMaxHorizonBackoff);
+        s.params.ctmat_margin_time = r.non_negative(p, "ctmat_margin_time", "/params",
+                                                    s.params.ctmat_margin_time, kMaxHorizon, "s");
+        s.params.horizon_backoff = r.integer(p, "horizon_backoff", "/params",
+                                             s.params.horizon_backoff, 0, kMaxHorizonBackoff);
         s.params.sidestep = r.boolean(p, "sidestep", "/params", s.params.sidestep);
         s.via_radius = r.positive(p, "via_radius", "/params", s.via_radius, kMaxCoordinate, "m");
         LivenessParams& l = s.params.liveness;
@@ -432,9 +472,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         l.window = r.positive(p, "liveness_window", "/params", l.window, kMaxHorizon, "s");
         l.stall_distance = r.non_negative(p, "liveness_stall_distance", "/params", l.stall_distance,
                                           kMaxCoordinate, "m");
-        l.turn_rate = r.non_negative(p, "liveness_turn_rate", "/params", l.turn_rate, 10.0, "rad/s");
+        l.turn_rate =
+            r.non_negative(p, "liveness_turn_rate", "/params", l.turn_rate, 10.0, "rad/s");
         l.max_turn = r.at_least(p, "liveness_max_turn", "/params", 0.0, 3.0, l.max_turn);
-        l.priority_gain = r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
+        l.priority_gain =
+            r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
         l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
         l.free_tolerance =
             r.at_least(p, "liveness_free_tolerance", "/params", 0.0, 1.0, l.free_tolerance);
@@ -608,7 +650,8 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
                 throw InputError(f, where[i] + "/position",
                                  "agent starts inside obstacle " + std::to_string(k));
             if (a.goal && contains_point(out.scenario.obstacles[k].vertices, *a.goal))
-                throw InputError(f, where[i] + "/goal", "goal inside obstacle " + std::to_string(k));
+                throw InputError(f, where[i] + "/goal",
+                                 "goal inside obstacle " + std::to_string(k));
             for (std::size_t v = 0; v < a.via.size(); ++v)
                 if (contains_point(out.scenario.obstacles[k].vertices, a.via[v]))
                     throw InputError(f, where[i] + "/via/" + std::to_string(v),

@@ -22,13 +22,15 @@ constexpr std::size_t kMaxSamples = 20000;
 double diameter_of(const Polygon& poly) {
     double d = 0.0;
     for (std::size_t i = 0; i < poly.size(); ++i)
-        for (std::size_t j = i + 1; j < poly.size(); ++j) d = std::max(d, (poly[i] - poly[j]).norm());
+        for (std::size_t j = i + 1; j < poly.size(); ++j)
+            d = std::max(d, (poly[i] - poly[j]).norm());
     return d;
 }
 
 double perimeter_of(const Polygon& poly) {
     double p = 0.0;
-    for (std::size_t i = 0; i < poly.size(); ++i) p += (poly[(i + 1) % poly.size()] - poly[i]).norm();
+    for (std::size_t i = 0; i < poly.size(); ++i)
+        p += (poly[(i + 1) % poly.size()] - poly[i]).norm();
     return p;
 }
 
@@ -59,7 +61,8 @@ CoverProblem cover_problem(const Polygon& outline, const CdtMesh& mesh, double s
         for (int k = 0; k < 3; ++k) {
             const int n = mesh.nbr[t][k];
             if (n < 0 || static_cast<std::size_t>(n) < t) continue;
-            pr.segments.push_back({mesh.points[mesh.tris[t][(k + 1) % 3]], mesh.points[mesh.tris[t][(k + 2) % 3]]});
+            pr.segments.push_back(
+                {mesh.points[mesh.tris[t][(k + 1) % 3]], mesh.points[mesh.tris[t][(k + 2) % 3]]});
         }
     }
     return pr;
@@ -71,7 +74,8 @@ Ctmat build_ctmat(const Polygon& outline, const CtmatOptions& options) {
     Ctmat out;
     if (outline.size() < 3) return out;
     const double size = diameter_of(outline);
-    const double spacing = options.sample_spacing > 0.0 ? options.sample_spacing : kDefaultSpacing * size;
+    const double spacing =
+        options.sample_spacing > 0.0 ? options.sample_spacing : kDefaultSpacing * size;
     const CdtMesh mesh = triangulate_polygon(sample_boundary(outline, spacing));
     MedialGraph graph = medial_graph(mesh);
     gamma_filter(graph, options.phi);

@@ -22,7 +22,9 @@ constexpr double kShrink = 3.0;
 // Repair puts uncovered pieces this far (relative to the shape size) inside their tuple.
 constexpr double kMargin = 1e-10;
 
-double sq(double x) { return x * x; }
+double sq(double x) {
+    return x * x;
+}
 
 // Radius circle m needs, centred at c, for p to lie in tuple e (which contains m).
 double need(const std::vector<Circle>& circles, const CoverEdge& e, int m, const Vec2& c,
@@ -55,7 +57,8 @@ double local_area(const std::vector<Circle>& circles, const std::vector<CoverEdg
     return a - static_cast<double>(inc.size() - 1) * kPi * cm.r * cm.r;
 }
 
-std::vector<std::vector<int>> incidence(std::size_t n_circles, const std::vector<CoverEdge>& edges) {
+std::vector<std::vector<int>> incidence(std::size_t n_circles,
+                                        const std::vector<CoverEdge>& edges) {
     std::vector<std::vector<int>> inc(n_circles);
     for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
         inc[edges[e][0]].push_back(e);
@@ -66,7 +69,8 @@ std::vector<std::vector<int>> incidence(std::size_t n_circles, const std::vector
 
 }  // namespace
 
-std::vector<Tuple> tuples_of(const std::vector<Circle>& circles, const std::vector<CoverEdge>& edges) {
+std::vector<Tuple> tuples_of(const std::vector<Circle>& circles,
+                             const std::vector<CoverEdge>& edges) {
     std::vector<Tuple> out;
     out.reserve(edges.size());
     for (const CoverEdge& e : edges) out.push_back(Tuple{circles[e[0]], circles[e[1]]});
@@ -158,7 +162,8 @@ void optimise_cover(const CoverProblem& problem, const std::vector<Circle>& orig
                     for (int ray = 0; ray < kRays; ++ray) {
                         // Rays of successive rings are staggered so the web has no blind spokes.
                         const double th = 2.0 * kPi * (ray + 0.5 * (ring % 2)) / kRays;
-                        const Vec2 c = centre + (span * ring / kRings) * Vec2(std::cos(th), std::sin(th));
+                        const Vec2 c =
+                            centre + (span * ring / kRings) * Vec2(std::cos(th), std::sin(th));
                         int arg = -1;
                         const double r = radius_at(c, best_s, arg);
                         if (!std::isfinite(r)) continue;
@@ -206,12 +211,14 @@ bool cover_holes(const CoverProblem& problem, std::vector<Circle>& circles,
     for (std::size_t i = 0; i < tuples.size(); ++i) {
         for (std::size_t j = i + 1; j < tuples.size(); ++j) {
             for (const Vec2& x : tuple_boundary_crossings(tuples[i], tuples[j])) {
-                const Vec2 w = tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
+                const Vec2 w =
+                    tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
                 if (w.norm() < 1e-9) continue;
                 const Vec2 probe = x + eps * w.normalized();
                 if (!contains_point(problem.outline, probe)) continue;
                 bool covered = false;
-                for (const Tuple& t : tuples) covered = covered || tuple_signed_distance(t, probe) <= 0.0;
+                for (const Tuple& t : tuples)
+                    covered = covered || tuple_signed_distance(t, probe) <= 0.0;
                 if (covered) continue;
                 // Cover the hole's whole chord along the probe direction at once, so that a
                 // long thin hole does not take many small steps.
@@ -230,7 +237,8 @@ bool cover_holes(const CoverProblem& problem, std::vector<Circle>& circles,
                     if (den == 0.0) continue;
                     const double s_ray = cross(a - probe, e) / den;
                     const double s_edge = cross(a - probe, dir) / den;
-                    if (s_ray > 0.0 && s_edge >= 0.0 && s_edge <= 1.0) chord = std::min(chord, s_ray);
+                    if (s_ray > 0.0 && s_edge >= 0.0 && s_edge <= 1.0)
+                        chord = std::min(chord, s_ray);
                 }
                 const Vec2 pts[3] = {probe, probe + chord * (far - probe),
                                      probe + 0.5 * chord * (far - probe)};
@@ -253,12 +261,14 @@ bool union_covers(const CoverProblem& problem, const std::vector<Tuple>& tuples)
     for (std::size_t i = 0; i < tuples.size(); ++i) {
         for (std::size_t j = i + 1; j < tuples.size(); ++j) {
             for (const Vec2& x : tuple_boundary_crossings(tuples[i], tuples[j])) {
-                const Vec2 w = tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
+                const Vec2 w =
+                    tuple_outward_normal(tuples[i], x) + tuple_outward_normal(tuples[j], x);
                 if (w.norm() < 1e-9) continue;
                 const Vec2 probe = x + eps * w.normalized();
                 if (!contains_point(problem.outline, probe)) continue;
                 bool covered = false;
-                for (const Tuple& t : tuples) covered = covered || tuple_signed_distance(t, probe) <= 0.0;
+                for (const Tuple& t : tuples)
+                    covered = covered || tuple_signed_distance(t, probe) <= 0.0;
                 if (!covered) return false;
             }
         }
@@ -360,8 +370,8 @@ std::vector<CoverEdge> contract(const std::vector<CoverEdge>& edges, int drop, i
 }
 
 // Removes circle `drop` (no edge refers to it any more) and renumbers the edges.
-void erase_circle(std::vector<Circle>& v, std::vector<Circle>& original, std::vector<CoverEdge>& edges,
-                  int drop) {
+void erase_circle(std::vector<Circle>& v, std::vector<Circle>& original,
+                  std::vector<CoverEdge>& edges, int drop) {
     v.erase(v.begin() + drop);
     original.erase(original.begin() + drop);
     for (CoverEdge& e : edges)
@@ -415,7 +425,8 @@ void try_axis_tuple(const CoverProblem& problem, std::vector<Circle>& original,
     std::vector<Circle> axis_fixed = axis;
     repair_cover(problem, axis_fixed, axis_edges);
     repair_cover(problem, current, edges);
-    if (tuples_union_area(tuples_of(axis_fixed, axis_edges), 512) < tuples_union_area(tuples_of(current, edges), 512)) {
+    if (tuples_union_area(tuples_of(axis_fixed, axis_edges), 512) <
+        tuples_union_area(tuples_of(current, edges), 512)) {
         original = axis;
         circles = std::move(axis);
         edges = axis_edges;
@@ -431,7 +442,8 @@ void merge_tuples(const CoverProblem& problem, std::vector<Circle>& original,
     // cheaper; the final optimisation and the repair use every point.
     CoverProblem coarse;
     coarse.size = problem.size;
-    for (std::size_t k = 0; k < problem.points.size(); k += 3) coarse.points.push_back(problem.points[k]);
+    for (std::size_t k = 0; k < problem.points.size(); k += 3)
+        coarse.points.push_back(problem.points[k]);
     while (static_cast<int>(edges.size()) > max_tuples) {
         double best_area = std::numeric_limits<double>::infinity();
         std::vector<Circle> best_circles;

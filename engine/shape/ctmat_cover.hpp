@@ -13,15 +13,16 @@ namespace matrvo {
 using CoverEdge = std::array<int, 2>;  // a tuple as two circle indices; [i, i] is one circle
 
 struct CoverProblem {
-    std::vector<Vec2> points;   // boundary samples and interior check points to be covered
+    std::vector<Vec2> points;  // boundary samples and interior check points to be covered
     // Segments that must lie in the union (outline edges and triangulation edges), checked and
     // repaired exactly at the end.
     std::vector<std::array<Vec2, 2>> segments;
-    double size = 1.0;          // the shape's diameter, sets search steps and margins
-    Polygon outline;            // for the hole search of repair_cover
+    double size = 1.0;  // the shape's diameter, sets search steps and margins
+    Polygon outline;    // for the hole search of repair_cover
 };
 
-std::vector<Tuple> tuples_of(const std::vector<Circle>& circles, const std::vector<CoverEdge>& edges);
+std::vector<Tuple> tuples_of(const std::vector<Circle>& circles,
+                             const std::vector<CoverEdge>& edges);
 
 // Per-circle greedy search on a web of concentric rings x rays around the circle's centre (the
 // paper's search web), refined level by level. For each candidate centre the radius is the

@@ -24,8 +24,8 @@ MedialGraph medial_graph(const CdtMesh& mesh) {
         if (kind[t] == TriangleKind::S) continue;
         node_of[t] = static_cast<int>(g.circles.size());
         const auto& tri = mesh.tris[t];
-        g.circles.push_back(triangle_enclosing_disc(mesh.points[tri[0]], mesh.points[tri[1]],
-                                                    mesh.points[tri[2]]));
+        g.circles.push_back(
+            triangle_enclosing_disc(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]));
         g.kinds.push_back(kind[t]);
     }
     g.adj.assign(g.circles.size(), {});

@@ -18,8 +18,8 @@ TriangleKind classify_triangle(const CdtMesh& mesh, int tri);
 
 struct MedialGraph {
     std::vector<Circle> circles;
-    std::vector<TriangleKind> kinds;     // T or J
-    std::vector<std::vector<int>> adj;   // sorted neighbour lists
+    std::vector<TriangleKind> kinds;    // T or J
+    std::vector<std::vector<int>> adj;  // sorted neighbour lists
     std::vector<bool> alive;
 };
 

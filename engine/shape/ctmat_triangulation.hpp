@@ -9,8 +9,8 @@
 namespace matrvo {
 
 struct CdtMesh {
-    std::vector<Vec2> points;                // the ring's samples first, then any Steiner points
-    std::vector<std::array<int, 3>> tris;    // triangles inside the polygon, counter-clockwise
+    std::vector<Vec2> points;              // the ring's samples first, then any Steiner points
+    std::vector<std::array<int, 3>> tris;  // triangles inside the polygon, counter-clockwise
     // nbr[t][k]: the inside triangle across the edge opposite vertex k, or -1 when that edge is
     // on the polygon's boundary (a constrained edge).
     std::vector<std::array<int, 3>> nbr;

@@ -117,7 +117,8 @@ Ellipse min_enclosing_ellipse(const Polygon& outline) {
     double worst = 1.0;
     for (const Vec2& p : pts) {
         const Vec2 q = rotate(p - out.c, cs, -sn);
-        const double e = std::sqrt((q.x() / out.a) * (q.x() / out.a) + (q.y() / out.b) * (q.y() / out.b));
+        const double e =
+            std::sqrt((q.x() / out.a) * (q.x() / out.a) + (q.y() / out.b) * (q.y() / out.b));
         worst = std::max(worst, e);
     }
     const double grow = worst * (1.0 + kInflate);

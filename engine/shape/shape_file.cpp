@@ -11,8 +11,8 @@
 #include "geometry/input_file.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
-#include "matrvo/polygon.hpp"
 #include "matrvo/ctmat_builder.hpp"
+#include "matrvo/polygon.hpp"
 #include "shape/proxies.hpp"
 
 namespace matrvo {
@@ -25,7 +25,9 @@ using limits::kMaxShapeMass;
 using limits::kMaxShapeVertices;
 using limits::kMinShapeDiameter;
 
-std::string path(int i) { return "/vertices/" + std::to_string(i); }
+std::string path(int i) {
+    return "/vertices/" + std::to_string(i);
+}
 
 std::string fmt(double v) {
     std::ostringstream s;
@@ -34,7 +36,9 @@ std::string fmt(double v) {
     return s.str();
 }
 
-const char* type_name(const nlohmann::json& j) { return j.type_name(); }
+const char* type_name(const nlohmann::json& j) {
+    return j.type_name();
+}
 
 double read_number(const nlohmann::json& j, const std::string& file, const std::string& field,
                    double max_abs) {
@@ -44,8 +48,8 @@ double read_number(const nlohmann::json& j, const std::string& file, const std::
     const double v = j.get<double>();
     if (!std::isfinite(v)) throw InputError(file, field, "number is not finite");
     if (std::abs(v) > max_abs)
-        throw InputError(file, field, "number " + fmt(v) + " is out of range (|value| <= " +
-                                          fmt(max_abs) + ")");
+        throw InputError(file, field,
+                         "number " + fmt(v) + " is out of range (|value| <= " + fmt(max_abs) + ")");
     return v;
 }
 
@@ -98,7 +102,8 @@ double read_positive(const nlohmann::json& j, const char* key, const std::string
     const std::string field = std::string("/") + key;
     const double v = read_number(j[key], file, field, max_value);
     if (v <= 0.0)
-        throw InputError(file, field, std::string(key) + " must be positive, got " + fmt(v) + " " + unit);
+        throw InputError(file, field,
+                         std::string(key) + " must be positive, got " + fmt(v) + " " + unit);
     return v;
 }
 
@@ -110,7 +115,8 @@ ShapeDef parse_shape(const nlohmann::json& j, const std::string& file) {
     ShapeDef def;
     if (!j.contains("name")) throw InputError(file, "/name", "missing field");
     if (!j["name"].is_string())
-        throw InputError(file, "/name", std::string("expected a string, got ") + type_name(j["name"]));
+        throw InputError(file, "/name",
+                         std::string("expected a string, got ") + type_name(j["name"]));
     def.name = j["name"].get<std::string>();
     if (def.name.empty()) throw InputError(file, "/name", "name is empty");
     if (std::any_of(def.name.begin(), def.name.end(),

@@ -25,7 +25,8 @@ std::vector<std::filesystem::path> json_files(const std::filesystem::path& dir) 
     std::error_code ec;
     for (auto it = std::filesystem::directory_iterator(dir, ec);
          !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-        if (it->path().extension() == ".json" && it->is_regular_file(ec)) files.push_back(it->path());
+        if (it->path().extension() == ".json" && it->is_regular_file(ec))
+            files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());  // deterministic, whatever the file system's order
     return files;
@@ -95,9 +96,9 @@ std::filesystem::path ShapeLibrary::find_locked(const std::string& name) const {
     }
     std::string known;
     for (const auto& [n, entry] : index_) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(dir_.string(), "",
-                     "unknown shape \"" + name + "\" (known: " + (known.empty() ? "none" : known) +
-                         ")");
+    throw InputError(
+        dir_.string(), "",
+        "unknown shape \"" + name + "\" (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 std::shared_ptr<const ShapeModel> ShapeLibrary::get(const std::string& name) const {
@@ -127,7 +128,8 @@ std::shared_ptr<const ShapeModel> ShapeLibrary::load_locked(const std::filesyste
     if (ec) canon = file;
     const Key key{canon.string(), options.sample_spacing, options.phi, options.max_tuples};
     if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
-    auto model = std::make_shared<const ShapeModel>(make_shape_model(load_shape_file(file), options));
+    auto model =
+        std::make_shared<const ShapeModel>(make_shape_model(load_shape_file(file), options));
     cache_.emplace(key, model);
     return model;
 }

@@ -33,7 +33,8 @@ WidthTable::WidthTable(const Ctmat& ctmat) {
         for (int i : {t.i, t.j}) {
             if (i < 0 || static_cast<std::size_t>(i) >= ctmat.circles.size())
                 throw std::invalid_argument("WidthTable: tuple index out of range");
-            if (!seen[static_cast<std::size_t>(i)]) used.push_back(ctmat.circles[static_cast<std::size_t>(i)]);
+            if (!seen[static_cast<std::size_t>(i)])
+                used.push_back(ctmat.circles[static_cast<std::size_t>(i)]);
             seen[static_cast<std::size_t>(i)] = true;
         }
     }
@@ -116,8 +117,7 @@ std::optional<double> WidthTable::fit_rotation(double psi, double clearance) con
         // Accept the point only if it fits (up to rounding of the closed form).
         if (piece_value(p, u) > clearance + 1e-12 * (1.0 + clearance)) return;
         const double delta = wrap_pi(psi - u);
-        if (std::abs(delta) < std::abs(best) ||
-            (std::abs(delta) == std::abs(best) && delta > best))
+        if (std::abs(delta) < std::abs(best) || (std::abs(delta) == std::abs(best) && delta > best))
             best = delta;
     };
     for (std::size_t k = 0; k < pieces_.size(); ++k) {

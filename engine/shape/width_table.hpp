@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
-#include "matrvo/types.hpp"
 #include "matrvo/shape_model.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 
@@ -26,7 +26,7 @@ struct WidthPiece {
 };
 
 class WidthTable {
-public:
+  public:
     WidthTable() = default;
     // Circles in the body frame (at most 32).
     explicit WidthTable(std::span<const Circle> circles);
@@ -46,7 +46,7 @@ public:
     // fits (clearance < min_width()).
     std::optional<double> fit_rotation(double psi, double clearance) const;
 
-private:
+  private:
     std::vector<WidthPiece> pieces_;
     double min_ = 0.0, max_ = 0.0;
 };

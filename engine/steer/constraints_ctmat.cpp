@@ -28,8 +28,8 @@ void ctmat_obstacle_lines(const ConstraintFrame& f, std::uint32_t a, const Obsta
     const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
     for (std::uint32_t i = a0; i < a1; ++i) {
         if (a1 - a0 > 1 && !can_meet(f.tbound[i], e.bound, vmax, f.tau_obstacle)) continue;
-        out.push_back(
-            obstacle_segment_half_plane(f.t0[i], f.t1[i], e.p, e.q, f.vel[a], f.tau_obstacle, f.dt));
+        out.push_back(obstacle_segment_half_plane(f.t0[i], f.t1[i], e.p, e.q, f.vel[a],
+                                                  f.tau_obstacle, f.dt));
     }
 }
 

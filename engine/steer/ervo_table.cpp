@@ -18,7 +18,8 @@ ErvoTable::ErvoTable(const Ellipse& a, const Ellipse& b, const ErvoTableOptions&
 
     CircleHull hull_a;
     const Polygon poly_a = circumscribed_polygon(a, k);
-    if (!convex_polygon_hull(poly_a, 0.0, hull_a)) throw std::invalid_argument("ErvoTable: bad ellipse A");
+    if (!convex_polygon_hull(poly_a, 0.0, hull_a))
+        throw std::invalid_argument("ErvoTable: bad ellipse A");
 
     Ellipse qb = b;
     qb.c = Vec2::Zero();

@@ -16,11 +16,11 @@ namespace matrvo {
 
 struct ErvoTableOptions {
     double bin = std::numbers::pi / 36.0;  // relative-orientation bin width (rad)
-    int polygon_vertices = 16;                   // vertices of each circumscribed polygon
+    int polygon_vertices = 16;             // vertices of each circumscribed polygon
 };
 
 class ErvoTable {
-public:
+  public:
     ErvoTable() = default;
     // Ellipses in their agents' local frames (as in ShapeModel::ellipse).
     ErvoTable(const Ellipse& a, const Ellipse& b, const ErvoTableOptions& options = {});
@@ -36,7 +36,7 @@ public:
     void lookup(const Vec2& pos_a, double heading_a, const Vec2& pos_b, double heading_b,
                 CircleHull& out) const;
 
-private:
+  private:
     std::vector<CircleHull> entries_;
     Vec2 offset_b_ = Vec2::Zero();  // B's ellipse centre in B's frame
     double bin_ = 0.0;

@@ -19,9 +19,9 @@
 namespace matrvo {
 
 struct FitPiece {
-    Circle c0, c1;                  // hull(c0, c1), world frame
-    Vec2 velocity = Vec2::Zero();   // zero for obstacles
-    bool agent = false;             // a neighbour's tuple (it can make room), not an obstacle
+    Circle c0, c1;                 // hull(c0, c1), world frame
+    Vec2 velocity = Vec2::Zero();  // zero for obstacles
+    bool agent = false;            // a neighbour's tuple (it can make room), not an obstacle
     // The piece may itself turn about `pivot` by up to `turn` (rad) either way during the step
     // (a neighbour with a turning heading policy); the sweep check covers every such turn.
     Vec2 pivot = Vec2::Zero();
@@ -55,12 +55,12 @@ struct FitAgent {
 };
 
 struct HeadingFitResult {
-    double heading = 0.0;      // heading to apply this step
-    double target = 0.0;       // heading the agent turns toward
-    double clearance = 0.0;    // free gap ahead (m); +infinity when unbounded
-    bool shared = false;       // the way is blocked by agents: clearance is half the static gap
-    bool reduced = false;      // the sweep check shortened the turn
-    bool refused = false;      // the sweep check refused any turn
+    double heading = 0.0;    // heading to apply this step
+    double target = 0.0;     // heading the agent turns toward
+    double clearance = 0.0;  // free gap ahead (m); +infinity when unbounded
+    bool shared = false;     // the way is blocked by agents: clearance is half the static gap
+    bool reduced = false;    // the sweep check shortened the turn
+    bool refused = false;    // the sweep check refused any turn
 };
 
 // Reused buffers (no allocation once grown).

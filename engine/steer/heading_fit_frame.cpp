@@ -33,14 +33,14 @@ void gather_pieces(const ConstraintFrame& f, std::uint32_t a,
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
                    std::span<const std::uint32_t> neighbours,
                    std::span<const double> neighbour_turn_rate, const WidthTable& width,
-                   double rest_heading, const Vec2& v, const Vec2& preferred,
-                   double max_turn_rate, FrameFitScratch& scratch) {
+                   double rest_heading, const Vec2& v, const Vec2& preferred, double max_turn_rate,
+                   FrameFitScratch& scratch) {
     HeadingFitParams params;
     params.max_turn_rate = max_turn_rate;
     const ShapeKind& k = f.kinds[f.kind[a]];
     const double speed = std::max(v.norm(), preferred.norm());
-    const double reach =
-        f.bound[a].r + params.margin + std::max(params.min_lookahead, speed * params.lookahead_time);
+    const double reach = f.bound[a].r + params.margin +
+                         std::max(params.min_lookahead, speed * params.lookahead_time);
     std::vector<FitPiece>& pieces = scratch.pieces;
     gather_pieces(f, a, neighbours, neighbour_turn_rate, reach, pieces);
 

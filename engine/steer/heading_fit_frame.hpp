@@ -25,8 +25,8 @@ struct FrameFitScratch {
 double fit_heading(const ConstraintFrame& f, std::uint32_t a,
                    std::span<const std::uint32_t> neighbours,
                    std::span<const double> neighbour_turn_rate, const WidthTable& width,
-                   double rest_heading, const Vec2& v, const Vec2& preferred,
-                   double max_turn_rate, FrameFitScratch& scratch);
+                   double rest_heading, const Vec2& v, const Vec2& preferred, double max_turn_rate,
+                   FrameFitScratch& scratch);
 
 // The `velocity` heading policy's turn by `delta` (already limited by the turn rate), applied
 // only as far as the body swept through it stays clear of the same neighbours and obstacle edges

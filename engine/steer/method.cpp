@@ -11,10 +11,14 @@ constexpr std::array<Method, 4> kMethods{Method::orca, Method::ervo, Method::mat
 
 std::string_view method_name(Method m) {
     switch (m) {
-        case Method::orca: return "orca";
-        case Method::ervo: return "ervo";
-        case Method::matrvo: return "matrvo";
-        case Method::matrvo_pre: return "matrvo-pre";
+        case Method::orca:
+            return "orca";
+        case Method::ervo:
+            return "ervo";
+        case Method::matrvo:
+            return "matrvo";
+        case Method::matrvo_pre:
+            return "matrvo-pre";
     }
     return "unknown";
 }
@@ -25,7 +29,9 @@ std::optional<Method> parse_method(std::string_view name) {
     return std::nullopt;
 }
 
-std::span<const Method> all_methods() { return kMethods; }
+std::span<const Method> all_methods() {
+    return kMethods;
+}
 
 std::string method_names() {
     std::string s;

@@ -17,8 +17,8 @@
 // shape is added (at scene load), shared by all agents of a shape, and read-only afterwards, so
 // concurrent lookups are safe.
 #include <cstdint>
-#include <span>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "geometry/circle_hull.hpp"
@@ -28,7 +28,7 @@ namespace matrvo {
 
 struct MinkowskiTableOptions {
     double bin = std::numbers::pi / 36.0;  // theta_E, relative-orientation bin width (rad)
-    int sweep_segments = 1;                      // pieces of the swept arc per bin (1 or 2)
+    int sweep_segments = 1;                // pieces of the swept arc per bin (1 or 2)
 };
 
 // Largest number of boundary circles of one entry (for sweep_segments <= 2).
@@ -36,7 +36,7 @@ inline constexpr int kTableHullCapacity = 16;
 using TableHull = CircleHullN<kTableHullCapacity>;
 
 class MinkowskiTable {
-public:
+  public:
     explicit MinkowskiTable(const MinkowskiTableOptions& options = {});
 
     // Registers a shape's tuples and builds its entries against every registered shape, in both
@@ -46,7 +46,9 @@ public:
     int shape_count() const { return static_cast<int>(shape_first_kind_.size()); }
     int kind_count() const { return static_cast<int>(kinds_.size()); }
     // Global kind id of tuple `tuple` of shape `shape`.
-    int kind(int shape, int tuple) const { return shape_first_kind_[static_cast<size_t>(shape)] + tuple; }
+    int kind(int shape, int tuple) const {
+        return shape_first_kind_[static_cast<size_t>(shape)] + tuple;
+    }
     int bins() const { return bins_; }
     double bin_width() const { return bin_; }
     int bin_of(double relative_heading) const;
@@ -77,11 +79,11 @@ public:
                std::cos(heading_b), std::sin(heading_b), rel_pos, out);
     }
 
-private:
+  private:
     struct Kind {
         int shape = 0;
-        Circle a0, a1;      // the tuple as agent A (its own frame)
-        Circle b0, b1;      // the tuple as agent B, relative to its pivot
+        Circle a0, a1;              // the tuple as agent A (its own frame)
+        Circle b0, b1;              // the tuple as agent B, relative to its pivot
         Vec2 pivot = Vec2::Zero();  // centre of the larger circle, own frame
     };
     std::uint32_t entry_index(int ka, int kb, int bin) const {
@@ -95,7 +97,7 @@ private:
     int segments_ = 1;
     std::vector<Kind> kinds_;
     std::vector<int> shape_first_kind_;
-    std::vector<std::uint32_t> pair_;  // first entry of (ka, kb) at ka * kinds + kb
+    std::vector<std::uint32_t> pair_;       // first entry of (ka, kb) at ka * kinds + kb
     std::vector<std::uint32_t> offset_{0};  // entry e: boundary circles [offset_[e], offset_[e+1])
     std::vector<Circle> circle_;
     std::vector<Vec2> normal_;

@@ -11,7 +11,7 @@
 
 namespace matrvo {
 
-void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table,
-                             std::uint32_t a, std::uint32_t b, std::vector<HalfPlane>& out);
+void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,
+                             std::uint32_t b, std::vector<HalfPlane>& out);
 
 }  // namespace matrvo

@@ -89,8 +89,7 @@ bool NeighbourGrid::less(const Neighbour& a, const Neighbour& b) const {
 }
 
 // Keeps out[0..count) sorted and at most out.size() long (insertion: k is small, ~10).
-void NeighbourGrid::insert(std::span<Neighbour> out, std::size_t& count,
-                           const Neighbour& n) const {
+void NeighbourGrid::insert(std::span<Neighbour> out, std::size_t& count, const Neighbour& n) const {
     const std::size_t cap = out.size();
     if (count == cap && !less(n, out[cap - 1])) return;
     std::size_t pos = count < cap ? count++ : cap - 1;
@@ -101,8 +100,7 @@ void NeighbourGrid::insert(std::span<Neighbour> out, std::size_t& count,
     out[pos] = n;
 }
 
-std::size_t NeighbourGrid::query(std::uint32_t self, double range,
-                                 std::span<Neighbour> out) const {
+std::size_t NeighbourGrid::query(std::uint32_t self, double range, std::span<Neighbour> out) const {
     if (out.empty() || x_.empty()) return 0;
     const double qx = x_[self], qy = y_[self], qr = r_[self];
     const int cx = std::clamp(static_cast<int>((qx - min_x_) * inv_cell_), 0, nx_ - 1);
@@ -124,7 +122,8 @@ std::size_t NeighbourGrid::query(std::uint32_t self, double range,
                 // Candidates farther than the current limit are rejected on the squared centre
                 // distance, without a square root: gap <= limit <=> d <= limit + qr + r. The slack
                 // keeps rounding from rejecting an exact tie, which insert() decides exactly.
-                const double limit = count == out.size() ? std::min(range, out[count - 1].gap) : range;
+                const double limit =
+                    count == out.size() ? std::min(range, out[count - 1].gap) : range;
                 for (std::uint32_t s = cell_start_[c], e = cell_start_[c + 1]; s < e; ++s) {
                     const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
                     const double d2 = dx * dx + dy * dy;

@@ -17,12 +17,12 @@
 namespace matrvo {
 
 struct Neighbour {
-    double gap = 0.0;          // |c_a - c_b| - r_a - r_b (negative when the discs overlap)
-    std::uint32_t index = 0;   // index into the arrays given to build()
+    double gap = 0.0;         // |c_a - c_b| - r_a - r_b (negative when the discs overlap)
+    std::uint32_t index = 0;  // index into the arrays given to build()
 };
 
 class NeighbourGrid {
-public:
+  public:
     // centres/radii: bounding discs, one per item. cell_size <= 0 picks one from the density.
     void build(std::span<const Vec2> centres, std::span<const double> radii, double cell_size = 0);
 
@@ -36,7 +36,7 @@ public:
     std::size_t size() const { return x_.size(); }
     double cell_size() const { return cell_; }
 
-private:
+  private:
     bool less(const Neighbour& a, const Neighbour& b) const;
     void insert(std::span<Neighbour> out, std::size_t& count, const Neighbour& n) const;
 

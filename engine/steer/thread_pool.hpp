@@ -13,7 +13,7 @@
 namespace matrvo {
 
 class ThreadPool {
-public:
+  public:
     using Task = std::function<void(std::size_t begin, std::size_t end, std::size_t worker)>;
 
     explicit ThreadPool(std::size_t threads = 1);  // threads counts the caller; >= 1
@@ -25,7 +25,7 @@ public:
     // Runs fn over [0, n) in chunks of about `grain` items; returns when all are done.
     void parallel_for(std::size_t n, std::size_t grain, const Task& fn);
 
-private:
+  private:
     void worker_loop(std::size_t worker);
     void run_chunks(std::size_t worker);
 
@@ -34,9 +34,9 @@ private:
     std::condition_variable wake_, done_;
     const Task* task_ = nullptr;
     std::size_t n_ = 0, grain_ = 1;
-    std::size_t next_ = 0;       // next chunk start (under mutex_)
-    std::size_t busy_ = 0;       // workers still inside the current job
-    std::size_t generation_ = 0; // incremented per job
+    std::size_t next_ = 0;        // next chunk start (under mutex_)
+    std::size_t busy_ = 0;        // workers still inside the current job
+    std::size_t generation_ = 0;  // incremented per job
     bool stop_ = false;
 };
 

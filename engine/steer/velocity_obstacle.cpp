@@ -15,8 +15,8 @@ namespace {
 // When the origin is outside the convex M all directions lie in one open half-plane, so "most
 // counter-clockwise" is a total order and the extreme ones are M's legs.
 struct Legs {
-    Vec2 left_dir, right_dir;   // unit directions
-    double left_len, right_len; // distance from the origin to the tangent points
+    Vec2 left_dir, right_dir;    // unit directions
+    double left_len, right_len;  // distance from the origin to the tangent points
 };
 
 // kSize > 0: the hull has exactly kSize circles (loops unrolled for the small sums of the hot
@@ -98,9 +98,9 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
         // The arc point c + r d / |d| is visible only if c . d < -r |d|, so c . d < 0 first
         // (cheap, and it rejects the back half of M); the ownership test needs only signs, so
         // the square root is taken for candidates only.
-        const bool owned = c.c.dot(d) < 0.0 &&
-                           (size == 1 || in_normal_interval(d, m.normal[k == 0 ? size - 1 : k - 1],
-                                                              m.normal[k]));
+        const bool owned =
+            c.c.dot(d) < 0.0 &&
+            (size == 1 || in_normal_interval(d, m.normal[k == 0 ? size - 1 : k - 1], m.normal[k]));
         if (owned) {
             const double len = d.norm();
             if (len > 0.0) {
@@ -129,11 +129,21 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     if (m.size == 0) return r;
     bool outside = false;
     switch (m.size) {
-        case 1: outside = cone_legs<1>(m, legs); break;
-        case 2: outside = cone_legs<2>(m, legs); break;
-        case 3: outside = cone_legs<3>(m, legs); break;
-        case 4: outside = cone_legs<4>(m, legs); break;
-        default: outside = cone_legs<0>(m, legs); break;
+        case 1:
+            outside = cone_legs<1>(m, legs);
+            break;
+        case 2:
+            outside = cone_legs<2>(m, legs);
+            break;
+        case 3:
+            outside = cone_legs<3>(m, legs);
+            break;
+        case 4:
+            outside = cone_legs<4>(m, legs);
+            break;
+        default:
+            outside = cone_legs<0>(m, legs);
+            break;
     }
     if (!outside) {
         // Already overlapping (0 in M): as ORCA, leave M / dt, i.e. separate within one step.
@@ -148,11 +158,21 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     const Vec2 p = v * tau;
     Best b;
     switch (m.size) {
-        case 1: b = nearest_on_cone<1>(m, legs, p); break;
-        case 2: b = nearest_on_cone<2>(m, legs, p); break;
-        case 3: b = nearest_on_cone<3>(m, legs, p); break;
-        case 4: b = nearest_on_cone<4>(m, legs, p); break;
-        default: b = nearest_on_cone<0>(m, legs, p); break;
+        case 1:
+            b = nearest_on_cone<1>(m, legs, p);
+            break;
+        case 2:
+            b = nearest_on_cone<2>(m, legs, p);
+            break;
+        case 3:
+            b = nearest_on_cone<3>(m, legs, p);
+            break;
+        case 4:
+            b = nearest_on_cone<4>(m, legs, p);
+            break;
+        default:
+            b = nearest_on_cone<0>(m, legs, p);
+            break;
     }
     r.u = b.q / tau - v;
     r.normal = b.n;

@@ -8,10 +8,14 @@ namespace matrvo {
 
 std::string_view representation_name(Representation r) {
     switch (r) {
-        case Representation::disc: return "disc";
-        case Representation::ellipse: return "ellipse";
-        case Representation::ctmat: return "ctmat";
-        case Representation::exact: return "exact";
+        case Representation::disc:
+            return "disc";
+        case Representation::ellipse:
+            return "ellipse";
+        case Representation::ctmat:
+            return "ctmat";
+        case Representation::exact:
+            return "exact";
     }
     return "exact";
 }
@@ -42,8 +46,8 @@ void Auditor::observe(const World& world) {
         const double cs = std::cos(p.angle), sn = std::sin(p.angle);
         q.circles.resize(m.ctmat.circles.size());
         for (std::size_t k = 0; k < m.ctmat.circles.size(); ++k)
-            q.circles[k] = Circle{p.position + rotate(m.ctmat.circles[k].c, cs, sn),
-                                  m.ctmat.circles[k].r};
+            q.circles[k] =
+                Circle{p.position + rotate(m.ctmat.circles[k].c, cs, sn), m.ctmat.circles[k].r};
         q.disc = place_circle(m.disc, p.position, p.angle);
         q.ellipse = place_ellipse(m.ellipse, p.position, p.angle);
         centres_[i] = q.disc.c;
@@ -60,8 +64,8 @@ void Auditor::observe(const World& world) {
         const bool exact_overlap = outlines_overlap(pa, pb);
         const PlacedCtmat ca{placed_[a].circles, world.shape(a).ctmat.tuples};
         const PlacedCtmat cb{placed_[b].circles, world.shape(b).ctmat.tuples};
-        tally(counts_[0], discs_collide_within(placed_[a].disc, va, placed_[b].disc, vb, tau), exact,
-              discs_overlap(placed_[a].disc, placed_[b].disc), exact_overlap);
+        tally(counts_[0], discs_collide_within(placed_[a].disc, va, placed_[b].disc, vb, tau),
+              exact, discs_overlap(placed_[a].disc, placed_[b].disc), exact_overlap);
         tally(counts_[1],
               ellipses_collide_within(placed_[a].ellipse, va, placed_[b].ellipse, vb, tau), exact,
               ellipses_overlap(placed_[a].ellipse, placed_[b].ellipse), exact_overlap);

@@ -20,7 +20,7 @@ double support_max(std::span<const Circle> circles, const Vec2& u) {
 // Sum of the support functions of the Minkowski difference b - a of two ellipses, plus the
 // sweep segment [-D, 0], in direction u (unit).
 struct EllipseSupport {
-    Vec2 dc;      // b.c - a.c
+    Vec2 dc;                 // b.c - a.c
     Eigen::Matrix2d la, lb;  // diag(a, b) R^T: |L u| is the ellipse's support radius
     Vec2 d;
 
@@ -43,9 +43,17 @@ double golden_min(const EllipseSupport& f, double lo, double hi) {
     double f1 = f(x1), f2 = f(x2);
     for (int it = 0; it < 80 && hi - lo > 1e-13; ++it) {
         if (f1 < f2) {
-            hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - g * (hi - lo);
+            f1 = f(x1);
         } else {
-            lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + g * (hi - lo);
+            f2 = f(x2);
         }
     }
     return std::min(f1, f2);
@@ -123,7 +131,9 @@ bool discs_collide_within(const Circle& a, const Vec2& va, const Circle& b, cons
     return point_segment_distance(b.c - a.c, (va - vb) * tau) <= a.r + b.r;
 }
 
-bool discs_overlap(const Circle& a, const Circle& b) { return (b.c - a.c).norm() <= a.r + b.r; }
+bool discs_overlap(const Circle& a, const Circle& b) {
+    return (b.c - a.c).norm() <= a.r + b.r;
+}
 
 bool ellipses_collide_within(const Ellipse& a, const Vec2& va, const Ellipse& b, const Vec2& vb,
                              double tau) {
@@ -141,8 +151,7 @@ bool ctmats_collide_within(const PlacedCtmat& a, const Vec2& va, const PlacedCtm
     for (const TupleIndex& ta : a.tuples)
         for (const TupleIndex& tb : b.tuples) {
             const int n = tuple_pair_circles(a, ta, b, tb, &d, buf);
-            if (circle_hull_min_support(std::span<const Circle>(buf.data(), n)) >= 0.0)
-                return true;
+            if (circle_hull_min_support(std::span<const Circle>(buf.data(), n)) >= 0.0) return true;
         }
     return false;
 }
@@ -152,8 +161,7 @@ bool ctmats_overlap(const PlacedCtmat& a, const PlacedCtmat& b) {
     for (const TupleIndex& ta : a.tuples)
         for (const TupleIndex& tb : b.tuples) {
             const int n = tuple_pair_circles(a, ta, b, tb, nullptr, buf);
-            if (circle_hull_min_support(std::span<const Circle>(buf.data(), n)) >= 0.0)
-                return true;
+            if (circle_hull_min_support(std::span<const Circle>(buf.data(), n)) >= 0.0) return true;
         }
     return false;
 }

@@ -14,8 +14,8 @@
 //                 numerically (dense sampling + golden-section refinement, accurate to ~1e-10 m).
 #include <span>
 
-#include "matrvo/types.hpp"
 #include "matrvo/shape_model.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 

@@ -46,6 +46,8 @@ void TrajectoryRecorder::record(const World& world) {
     }
 }
 
-void TrajectoryRecorder::finish() { out_.commit(); }
+void TrajectoryRecorder::finish() {
+    out_.commit();
+}
 
 }  // namespace matrvo

@@ -14,7 +14,7 @@
 namespace matrvo {
 
 class TrajectoryRecorder {
-public:
+  public:
     // Throws InputError (field --record) if `file` is the same file as `protect` (the scenario
     // being run), is not a regular file, or cannot be written. Destroyed without finish(), the
     // recorder removes its temporary and leaves any old `file` as it was.
@@ -23,7 +23,7 @@ public:
     void record(const World& world);
     void finish();
 
-private:
+  private:
     AtomicFile out_;
     std::string line_;
 };

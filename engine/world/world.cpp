@@ -24,7 +24,6 @@ constexpr double kRouteMargin = 0.3;
 
 constexpr double kDefaultDensity = 100.0;  // kg/m^2 when a shape gives no mass
 
-
 void add_fixtures(b2Body* body, const std::vector<Polygon>& pieces, double density) {
     for (const Polygon& piece : pieces) {
         // b2PolygonShape::Set welds vertices closer than 2.5 mm and replaces a degenerate result

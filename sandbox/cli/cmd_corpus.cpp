@@ -83,7 +83,8 @@ int report(const ReportArgs& a) {
     for (const auto& e : entries) {
         scenes.push_back(matrvo::load_scenario(fs::path(a.dir) / e.file,
                                                fs::path(MATRVO_ASSETS_DIR) / "shapes"));
-        if (!a.liveness.empty()) scenes.back().scenario.params.liveness.enabled = a.liveness == "on";
+        if (!a.liveness.empty())
+            scenes.back().scenario.params.liveness.enabled = a.liveness == "on";
     }
 
     // Jobs = scene x method, each single-threaded; results land in their own slot.

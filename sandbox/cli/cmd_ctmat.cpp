@@ -22,8 +22,8 @@
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "matrvo/polygon.hpp"
 #include "matrvo/ctmat_measure.hpp"
+#include "matrvo/polygon.hpp"
 #include "matrvo/shape_file.hpp"
 
 namespace matrvo::cli {
@@ -107,18 +107,22 @@ ordered_json to_json(const Result& r) {
     for (const Vec2& v : m.outline) poly.push_back({v.x(), v.y()});
     s["polygon"] = std::move(poly);
     ordered_json circles = ordered_json::array();
-    for (const Circle& c : m.ctmat.circles) circles.push_back({{"x", c.c.x()}, {"y", c.c.y()}, {"r", c.r}});
+    for (const Circle& c : m.ctmat.circles)
+        circles.push_back({{"x", c.c.x()}, {"y", c.c.y()}, {"r", c.r}});
     s["circles"] = std::move(circles);
     ordered_json tuples = ordered_json::array();
     for (const TupleIndex& t : m.ctmat.tuples) tuples.push_back({t.i, t.j});
     s["tuples"] = std::move(tuples);
     s["area"] = m.area;
     s["mass"] = m.mass;
-    s["area_ratio"] = {{"ctmat", r.ratios.ctmat}, {"disc", r.ratios.disc},
-                       {"ellipse", r.ratios.ellipse}};
+    s["area_ratio"] = {
+        {"ctmat", r.ratios.ctmat}, {"disc", r.ratios.disc}, {"ellipse", r.ratios.ellipse}};
     s["disc"] = {{"x", m.disc.c.x()}, {"y", m.disc.c.y()}, {"r", m.disc.r}};
-    s["ellipse"] = {{"x", m.ellipse.c.x()}, {"y", m.ellipse.c.y()}, {"a", m.ellipse.a},
-                    {"b", m.ellipse.b}, {"angle", m.ellipse.angle}};
+    s["ellipse"] = {{"x", m.ellipse.c.x()},
+                    {"y", m.ellipse.c.y()},
+                    {"a", m.ellipse.a},
+                    {"b", m.ellipse.b},
+                    {"angle", m.ellipse.angle}};
     s["build_ms"] = r.build_ms;
     return s;
 }
@@ -204,7 +208,8 @@ int run_ctmat(const CtmatArgs& args) {
 Register reg([](CLI::App& app) {
     auto args = std::make_shared<CtmatArgs>();
     auto* sub = app.add_subcommand(
-        "ctmat", "Build the CTMAT, disc and ellipse of shape outlines and report their area ratios");
+        "ctmat",
+        "Build the CTMAT, disc and ellipse of shape outlines and report their area ratios");
     sub->add_option("shapes", args->files, "Shape files (JSON outlines) or directories of them")
         ->required();
     sub->add_option("--phi", args->phi, "Gamma filter threshold (paper Eq. 1)")

@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_scenes.hpp"
 #include "cli/progress.hpp"
 #include "cli/soak_check.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/shape_library.hpp"
-#include "bench/bench_scenes.hpp"
 #include "matrvo/simulation.hpp"
 #include "matrvo/world.hpp"
 

@@ -6,7 +6,8 @@
 
 namespace matrvo::cli {
 
-Progress::Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+Progress::Progress(std::string label)
+    : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
 
 Progress::~Progress() {
     if (drawn_) std::fputc('\n', stderr);

@@ -5,12 +5,12 @@
 namespace matrvo::cli {
 
 class Progress {
-public:
+  public:
     explicit Progress(std::string label);
     ~Progress();  // ends the line if anything was drawn
     void update(int done, int total);
 
-private:
+  private:
     std::string label_;
     bool tty_ = false;
     bool drawn_ = false;

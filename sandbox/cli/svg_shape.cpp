@@ -75,9 +75,10 @@ std::string shape_svg(const ShapeModel& m, const AreaRatios& r) {
     }
 
     // Title and legend in the top band.
-    svg.text_px(Vec2(20, 24), m.name + "  (area " + fixed3(m.area) + " m\u00b2, " +
-                                  std::to_string(m.ctmat.tuples.size()) + " tuples, " +
-                                  std::to_string(cs.size()) + " circles)",
+    svg.text_px(Vec2(20, 24),
+                m.name + "  (area " + fixed3(m.area) + " m\u00b2, " +
+                    std::to_string(m.ctmat.tuples.size()) + " tuples, " +
+                    std::to_string(cs.size()) + " circles)",
                 16, "black", true);
     struct Item {
         SvgStyle style;

@@ -17,7 +17,9 @@ std::string num(double v) {
     return buf;
 }
 
-std::string pt(const Vec2& p) { return num(p.x()) + "," + num(p.y()); }
+std::string pt(const Vec2& p) {
+    return num(p.x()) + "," + num(p.y());
+}
 
 }  // namespace
 
@@ -39,7 +41,8 @@ Vec2 SvgCanvas::to_px(const Vec2& w) const {
 std::string SvgCanvas::attrs(const SvgStyle& s, const std::string& cls) {
     std::string a = " fill=\"" + s.fill + "\" stroke=\"" + s.stroke + "\" stroke-width=\"" +
                     num(s.stroke_px) + "\"";
-    if (s.fill != "none" && s.fill_opacity < 1.0) a += " fill-opacity=\"" + num(s.fill_opacity) + "\"";
+    if (s.fill != "none" && s.fill_opacity < 1.0)
+        a += " fill-opacity=\"" + num(s.fill_opacity) + "\"";
     if (!s.dash.empty()) a += " stroke-dasharray=\"" + s.dash + "\"";
     if (!cls.empty()) a += " class=\"" + cls + "\"";
     return a;
@@ -85,10 +88,10 @@ void SvgCanvas::tuple_hull(const Circle& a, const Circle& b, const SvgStyle& s,
     const bool world_ccw = cross(tp->b1 - tp->a1, tp->b2 - tp->b1) > 0.0;
     const int sweep = world_ccw ? 0 : 1;
     const std::string rb = num(b.r * scale_), ra = num(a.r * scale_);
-    body_ << "<path d=\"M " << pt(to_px(tp->a1)) << " L " << pt(to_px(tp->b1)) << " A " << rb
-          << " " << rb << " 0 " << (b_large ? 1 : 0) << " " << sweep << " " << pt(to_px(tp->b2))
-          << " L " << pt(to_px(tp->a2)) << " A " << ra << " " << ra << " 0 " << (a_large ? 1 : 0)
-          << " " << sweep << " " << pt(to_px(tp->a1)) << " Z\"" << attrs(s, cls) << "/>\n";
+    body_ << "<path d=\"M " << pt(to_px(tp->a1)) << " L " << pt(to_px(tp->b1)) << " A " << rb << " "
+          << rb << " 0 " << (b_large ? 1 : 0) << " " << sweep << " " << pt(to_px(tp->b2)) << " L "
+          << pt(to_px(tp->a2)) << " A " << ra << " " << ra << " 0 " << (a_large ? 1 : 0) << " "
+          << sweep << " " << pt(to_px(tp->a1)) << " Z\"" << attrs(s, cls) << "/>\n";
 }
 
 void SvgCanvas::segment(const Vec2& p, const Vec2& q, const SvgStyle& s) {
@@ -123,12 +126,23 @@ std::string xml_escape(const std::string& s) {
     std::string o;
     for (const char c : s) {
         switch (c) {
-            case '&': o += "&amp;"; break;
-            case '<': o += "&lt;"; break;
-            case '>': o += "&gt;"; break;
-            case '"': o += "&quot;"; break;
-            case '\'': o += "&apos;"; break;
-            default: o += c;
+            case '&':
+                o += "&amp;";
+                break;
+            case '<':
+                o += "&lt;";
+                break;
+            case '>':
+                o += "&gt;";
+                break;
+            case '"':
+                o += "&quot;";
+                break;
+            case '\'':
+                o += "&apos;";
+                break;
+            default:
+                o += c;
         }
     }
     return o;

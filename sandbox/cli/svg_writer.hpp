@@ -21,7 +21,7 @@ struct SvgStyle {
 };
 
 class SvgCanvas {
-public:
+  public:
     // `world` is shown with `scale` pixels per metre, `margin` pixels around it and `top_band`
     // extra pixels above it for a title and a legend; the picture is at least `min_width`
     // pixels wide (the drawing is then centred).
@@ -37,7 +37,8 @@ public:
     void ellipse(const Ellipse& e, const SvgStyle& s, const std::string& cls = {});
     // Convex hull of two discs (a CTMAT tuple): two tangent segments and two arcs; a disc when
     // one contains the other.
-    void tuple_hull(const Circle& a, const Circle& b, const SvgStyle& s, const std::string& cls = {});
+    void tuple_hull(const Circle& a, const Circle& b, const SvgStyle& s,
+                    const std::string& cls = {});
     void segment(const Vec2& p, const Vec2& q, const SvgStyle& s);
     // Text and legend entries are placed in pixels (the top band).
     void text_px(const Vec2& px, const std::string& text, double size_px, const std::string& color,
@@ -46,7 +47,7 @@ public:
 
     std::string str() const;
 
-private:
+  private:
     static std::string attrs(const SvgStyle& s, const std::string& cls);
     Box2 world_;
     double scale_, margin_, top_, left_;

@@ -4,11 +4,11 @@
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/input_error.hpp"
+#include "matrvo/simulation.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_writer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
-#include "matrvo/simulation.hpp"
 
 namespace matrvo::render {
 

@@ -3,7 +3,8 @@
 //     render::FrameWriter frames(dir, every, width, height);
 //     for (int step = 0; ...; ++step) {
 //         ... advance the world ...
-//         if (frames.due(step)) { render::view_from_simulation(sim, view); frames.write(step, view); }
+//         if (frames.due(step)) { render::view_from_simulation(sim, view); frames.write(step,
+//         view); }
 //     }
 // Files are DIR/frame_000000.png, ... , each written with write_png (an existing frame is replaced
 // whole, never truncated). The camera frames the first picture's agents, goals and
@@ -24,7 +25,7 @@ class GlContext;
 class SceneRenderer;
 
 class FrameWriter {
-public:
+  public:
     // Creates `dir` if needed. Throws InputError (field --frames/--every/--size) on bad values or
     // an unwritable directory, ShaderError/runtime_error when no context can be made. A frame that
     // would replace `protect` (the scenario being run) is refused.
@@ -37,7 +38,7 @@ public:
     int written() const { return written_; }
     const Camera& camera() const { return camera_; }
 
-private:
+  private:
     std::filesystem::path dir_, protect_;
     int every_;
     std::unique_ptr<GlContext> gl_;

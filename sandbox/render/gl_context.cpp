@@ -1,8 +1,8 @@
 #include "render/gl_context.hpp"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -14,13 +14,20 @@ GlContext::GlContext(int width, int height) {
     if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
         throw std::runtime_error("frame size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " is out of range (1..8192)");
-    const int attribs[] = {OSMESA_FORMAT,          OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,      0,
-                           OSMESA_STENCIL_BITS,    0,
-                           OSMESA_ACCUM_BITS,      0,
-                           OSMESA_PROFILE,         OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
                            0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw std::runtime_error("OSMesa: cannot create an OpenGL 4.5 core-profile context");

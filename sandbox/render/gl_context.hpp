@@ -7,7 +7,7 @@
 namespace matrvo::render {
 
 class GlContext {
-public:
+  public:
     GlContext(int width, int height);  // throws std::runtime_error when no core context exists
     ~GlContext();
     GlContext(const GlContext&) = delete;
@@ -21,7 +21,7 @@ public:
     // Waits for rendering to finish and returns the RGBA pixels, top row first.
     const std::vector<std::uint8_t>& read_rgba();
 
-private:
+  private:
     void* ctx_ = nullptr;  // OSMesaContext
     int width_ = 0;
     int height_ = 0;

@@ -91,13 +91,13 @@ void ImguiRenderer::render(const ImDrawData* data, int fb_width, int fb_height) 
             // Scissor boxes are bottom-left based in OpenGL; ImGui's are top-left.
             glScissor(static_cast<GLint>(x0), static_cast<GLint>(fb_height - y1),
                       static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
-            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(
-                                             cmd.GetTexID())));
-            glDrawElementsBaseVertex(
-                GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount),
-                sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
-                reinterpret_cast<void*>(static_cast<std::uintptr_t>(cmd.IdxOffset * sizeof(ImDrawIdx))),
-                static_cast<GLint>(cmd.VtxOffset));
+            glBindTexture(GL_TEXTURE_2D,
+                          static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(cmd.GetTexID())));
+            glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount),
+                                     sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                                     reinterpret_cast<void*>(static_cast<std::uintptr_t>(
+                                         cmd.IdxOffset * sizeof(ImDrawIdx))),
+                                     static_cast<GLint>(cmd.VtxOffset));
         }
     }
     glDisable(GL_SCISSOR_TEST);

@@ -9,7 +9,7 @@ struct ImDrawData;
 namespace matrvo::render {
 
 class ImguiRenderer {
-public:
+  public:
     // Requires a current context and an ImGui context whose font atlas is configured.
     explicit ImguiRenderer(const std::filesystem::path& shader_dir);
     ~ImguiRenderer();
@@ -18,7 +18,7 @@ public:
 
     void render(const ImDrawData* data, int fb_width, int fb_height);
 
-private:
+  private:
     unsigned program_ = 0, vao_ = 0, vbo_ = 0, ebo_ = 0, font_tex_ = 0;
     int loc_display_ = -1, loc_tex_ = -1;
 };

@@ -13,7 +13,9 @@
 namespace matrvo::render {
 namespace {
 
-void* offset(std::size_t bytes) { return reinterpret_cast<void*>(static_cast<std::uintptr_t>(bytes)); }
+void* offset(std::size_t bytes) {
+    return reinterpret_cast<void*>(static_cast<std::uintptr_t>(bytes));
+}
 
 void instanced_float(GLuint loc, int n, std::size_t stride, std::size_t off) {
     glEnableVertexAttribArray(loc);
@@ -41,9 +43,12 @@ void stream(GLuint vbo, const std::vector<T>& data) {
 
 Rgba fill_for(const AgentView& a) {
     switch (a.highlight) {
-        case Highlight::exact_contact: return palette::exact_contact;
-        case Highlight::false_positive: return palette::false_positive;
-        default: return a.color;
+        case Highlight::exact_contact:
+            return palette::exact_contact;
+        case Highlight::false_positive:
+            return palette::false_positive;
+        default:
+            return a.color;
     }
 }
 
@@ -113,8 +118,8 @@ SceneRenderer::SceneRenderer(const std::filesystem::path& dir) {
 
 SceneRenderer::~SceneRenderer() {
     release_sprites();
-    const GLuint bufs[] = {mesh_vbo_, pose_vbo_, obst_vbo_, obst_pose_vbo_, hull_vbo_,
-                           ellipse_vbo_, seg_vbo_, trail_vbo_, trail_pose_vbo_};
+    const GLuint bufs[] = {mesh_vbo_,    pose_vbo_, obst_vbo_,  obst_pose_vbo_, hull_vbo_,
+                           ellipse_vbo_, seg_vbo_,  trail_vbo_, trail_pose_vbo_};
     glDeleteBuffers(9, bufs);
     const GLuint vaos[] = {poly_vao_, obst_vao_, hull_vao_, ellipse_vao_, seg_vao_, trail_vao_};
     glDeleteVertexArrays(6, vaos);
@@ -174,8 +179,10 @@ int SceneRenderer::mesh_for(const ShapeModel* shape) {
     if (!shape->outline.empty()) m.v0 = shape->outline.front();
     for (const auto& t : triangulate(shape->outline))
         for (int k : t) {
-            mesh_vertices_.push_back(static_cast<float>(shape->outline[static_cast<std::size_t>(k)].x()));
-            mesh_vertices_.push_back(static_cast<float>(shape->outline[static_cast<std::size_t>(k)].y()));
+            mesh_vertices_.push_back(
+                static_cast<float>(shape->outline[static_cast<std::size_t>(k)].x()));
+            mesh_vertices_.push_back(
+                static_cast<float>(shape->outline[static_cast<std::size_t>(k)].y()));
         }
     m.count = static_cast<int>(mesh_vertices_.size() / 2) - m.first;
     meshes_.push_back(m);
@@ -211,8 +218,8 @@ void SceneRenderer::update_obstacles(const std::vector<Polygon>& obstacles) {
 }
 
 void SceneRenderer::add_segment(const Vec2& a, const Vec2& b, float width, Rgba color) {
-    over_.push_back({static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(b.x()),
-                     static_cast<float>(b.y()), width, color});
+    over_.push_back({static_cast<float>(a.x()), static_cast<float>(a.y()),
+                     static_cast<float>(b.x()), static_cast<float>(b.y()), width, color});
 }
 
 void SceneRenderer::add_grid(const Camera& cam) {
@@ -224,8 +231,8 @@ void SceneRenderer::add_grid(const Camera& cam) {
         under_.push_back({static_cast<float>(x), static_cast<float>(lo.y()), static_cast<float>(x),
                           static_cast<float>(hi.y()), 1.0f, palette::grid});
     for (double y = std::floor(lo.y() / step) * step; y <= hi.y(); y += step)
-        under_.push_back({static_cast<float>(lo.x()), static_cast<float>(y), static_cast<float>(hi.x()),
-                          static_cast<float>(y), 1.0f, palette::grid});
+        under_.push_back({static_cast<float>(lo.x()), static_cast<float>(y),
+                          static_cast<float>(hi.x()), static_cast<float>(y), 1.0f, palette::grid});
 }
 
 void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
@@ -258,12 +265,14 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
         agent_mesh_[k] = scene.agents[k].shape ? mesh_for(scene.agents[k].shape) : -1;
     mesh_shape_.assign(meshes_.size(), nullptr);
     for (std::size_t k = 0; k < n; ++k)
-        if (agent_mesh_[k] >= 0) mesh_shape_[static_cast<std::size_t>(agent_mesh_[k])] = scene.agents[k].shape;
+        if (agent_mesh_[k] >= 0)
+            mesh_shape_[static_cast<std::size_t>(agent_mesh_[k])] = scene.agents[k].shape;
     mesh_count_.assign(meshes_.size(), 0);
     for (int m : agent_mesh_)
         if (m >= 0) ++mesh_count_[static_cast<std::size_t>(m)];
     mesh_base_.assign(meshes_.size() + 1, 0);
-    for (std::size_t m = 0; m < meshes_.size(); ++m) mesh_base_[m + 1] = mesh_base_[m] + mesh_count_[m];
+    for (std::size_t m = 0; m < meshes_.size(); ++m)
+        mesh_base_[m + 1] = mesh_base_[m] + mesh_count_[m];
     poses_.resize(static_cast<std::size_t>(mesh_base_.back()));
     mesh_count_.assign(meshes_.size(), 0);
 
@@ -293,7 +302,8 @@ void SceneRenderer::build_instances(const SceneView& scene, const Camera& cam) {
         if (L.velocities && a.velocity.squaredNorm() > 1e-12)
             add_segment(a.position, a.position + a.velocity, 1.5f, palette::velocity);
         if (L.goals && a.has_goal) {
-            const float g[3] = {static_cast<float>(a.goal.x()), static_cast<float>(a.goal.y()), dot_r};
+            const float g[3] = {static_cast<float>(a.goal.x()), static_cast<float>(a.goal.y()),
+                                dot_r};
             rings_.push_back({{g[0], g[1], g[2]}, {g[0], g[1], g[2]}, palette::goal, 0u});
         }
         if (a.selected) {
@@ -383,16 +393,18 @@ void SceneRenderer::update_sprite(MeshRange& m, const ShapeModel& shape, double 
     std::vector<SegmentInstance> axis;
     const auto& cs = shape.ctmat.circles;
     for (const TupleIndex& t : shape.ctmat.tuples) {
-        if (t.i < 0 || t.j < 0 || static_cast<std::size_t>(std::max(t.i, t.j)) >= cs.size()) continue;
+        if (t.i < 0 || t.j < 0 || static_cast<std::size_t>(std::max(t.i, t.j)) >= cs.size())
+            continue;
         const Circle& a = cs[static_cast<std::size_t>(t.i)];
         const Circle& b = cs[static_cast<std::size_t>(t.j)];
-        const HullInstance h{{static_cast<float>(a.c.x()), static_cast<float>(a.c.y()), static_cast<float>(a.r)},
-                             {static_cast<float>(b.c.x()), static_cast<float>(b.c.y()), static_cast<float>(b.r)},
-                             white, 0u};
+        const HullInstance h{
+            {static_cast<float>(a.c.x()), static_cast<float>(a.c.y()), static_cast<float>(a.r)},
+            {static_cast<float>(b.c.x()), static_cast<float>(b.c.y()), static_cast<float>(b.r)},
+            white,
+            0u};
         fill.push_back(h);
         stroke.push_back({{h.c1[0], h.c1[1], h.c1[2]}, {h.c2[0], h.c2[1], h.c2[2]}, 0u, white});
-        if (t.i != t.j)
-            axis.push_back({h.c1[0], h.c1[1], h.c2[0], h.c2[1], 1.5f, white});
+        if (t.i != t.j) axis.push_back({h.c1[0], h.c1[1], h.c2[0], h.c2[1], 1.5f, white});
     }
     const float dot = static_cast<float>(1.8 / want);
     for (const Circle& c : cs) {
@@ -437,7 +449,8 @@ void SceneRenderer::draw_sprites(const Layers& L, const Camera& cam) {
         glUniform4f(box, static_cast<float>(r.lo.x()), static_cast<float>(r.lo.y()),
                     static_cast<float>(r.hi.x()), static_cast<float>(r.hi.y()));
         glBindTexture(GL_TEXTURE_2D, r.tex);
-        glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, 6, count, static_cast<GLuint>(mesh_base_[m]));
+        glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, 6, count,
+                                          static_cast<GLuint>(mesh_base_[m]));
     }
 }
 
@@ -457,7 +470,8 @@ void SceneRenderer::draw_ellipses(const Camera& cam) {
     if (ellipses_.empty()) return;
     glUseProgram(ellipse_prog_);
     set_view(ellipse_prog_, cam);
-    glUniform1f(glGetUniformLocation(ellipse_prog_, "u_px_per_m"), static_cast<float>(cam.px_per_m));
+    glUniform1f(glGetUniformLocation(ellipse_prog_, "u_px_per_m"),
+                static_cast<float>(cam.px_per_m));
     glUniform1f(glGetUniformLocation(ellipse_prog_, "u_stroke_px"), 1.5f);
     glBindVertexArray(ellipse_vao_);
     stream(ellipse_vbo_, ellipses_);

@@ -14,7 +14,7 @@
 namespace matrvo::render {
 
 class SceneRenderer {
-public:
+  public:
     explicit SceneRenderer(const std::filesystem::path& shader_dir);  // needs a current context
     ~SceneRenderer();
     SceneRenderer(const SceneRenderer&) = delete;
@@ -25,12 +25,26 @@ public:
     // Forget cached meshes (call when ShapeModels were destroyed and may be reallocated).
     void invalidate_meshes();
 
-    struct PoseInstance { float x, y, c, s; Rgba color; };
-    struct HullInstance { float c1[3]; float c2[3]; Rgba fill; Rgba stroke; };
-    struct EllipseInstance { float x, y, a, b, angle; Rgba color; };
-    struct SegmentInstance { float x0, y0, x1, y1, width; Rgba color; };
+    struct PoseInstance {
+        float x, y, c, s;
+        Rgba color;
+    };
+    struct HullInstance {
+        float c1[3];
+        float c2[3];
+        Rgba fill;
+        Rgba stroke;
+    };
+    struct EllipseInstance {
+        float x, y, a, b, angle;
+        Rgba color;
+    };
+    struct SegmentInstance {
+        float x0, y0, x1, y1, width;
+        Rgba color;
+    };
 
-private:
+  private:
     struct MeshRange {
         int first = 0;
         int count = 0;
@@ -75,7 +89,7 @@ private:
     std::vector<float> mesh_vertices_;  // all shapes' triangles, local frame
     bool meshes_dirty_ = false;
 
-    std::vector<Polygon> obstacles_;     // last uploaded obstacles (compared each frame)
+    std::vector<Polygon> obstacles_;  // last uploaded obstacles (compared each frame)
     int obstacle_vertex_count_ = 0;
     bool draw_outlines_ = true;
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "matrvo/types.hpp"
 #include "matrvo/shape_model.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo::render {
 
@@ -45,7 +45,7 @@ struct Layers {
 
 struct SceneView {
     std::vector<AgentView> agents;
-    std::vector<Polygon> obstacles;          // world frame
+    std::vector<Polygon> obstacles;  // world frame
     // Trails: points of agent k are trail_points[trail_offsets[k] .. trail_offsets[k + 1]).
     std::vector<Vec2> trail_points;
     std::vector<int> trail_offsets;

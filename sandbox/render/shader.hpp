@@ -8,12 +8,12 @@
 namespace matrvo::render {
 
 class ShaderError : public std::runtime_error {
-public:
+  public:
     ShaderError(const std::string& file, const std::string& reason)
         : std::runtime_error(file + ": " + reason), file_(file) {}
     const std::string& file() const { return file_; }
 
-private:
+  private:
     std::string file_;
 };
 

@@ -1,7 +1,7 @@
 // `sandbox shot SCENARIO.json --out FILE.png [--step N] [--size WxH]`: one picture of a scenario
 // (after N simulation steps), rendered off-screen with the editor's panels.
-#include <filesystem>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/option_checks.hpp"
@@ -95,9 +95,8 @@ int run_shot(const ShotArgs& a) {
     std::cout << "wrote " << out.string() << " (" << w << "x" << h << ", " << st.agents
               << " agents, t = " << st.time << " s)\n"
               << "frame: " << total / a.repeat << " ms (scene " << scene / a.repeat
-              << " ms, panels " << ui / a.repeat << " ms of which building "
-              << build / a.repeat << " ms) mean of " << a.repeat << "; process CPU " << cpu
-              << " ms per frame\n";
+              << " ms, panels " << ui / a.repeat << " ms of which building " << build / a.repeat
+              << " ms) mean of " << a.repeat << "; process CPU " << cpu << " ms per frame\n";
     return 0;
 }
 

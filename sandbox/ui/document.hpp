@@ -11,7 +11,7 @@
 namespace matrvo::ui {
 
 class Document {
-public:
+  public:
     // Loads and validates `file` (InputError on failure). `shapes_dir` is the fallback library.
     Document(std::filesystem::path file, std::filesystem::path shapes_dir);
 
@@ -45,7 +45,7 @@ public:
     // Empty path: the document's own file. Throws InputError.
     void save(const std::filesystem::path& file = {});
 
-private:
+  private:
     void apply(Scenario next);
 
     std::filesystem::path file_, shapes_dir_;

@@ -1,8 +1,8 @@
 #include "ui/editor.hpp"
 #include "geometry/angles.hpp"
 
-#include <imgui.h>
 #include <SDL.h>
+#include <imgui.h>
 
 #include <cmath>
 
@@ -47,7 +47,8 @@ void Editor::fit_view() {
     };
     for (const ScenarioAgent& a : p.agents) {
         const auto it = p.shapes.find(a.shape);
-        const double r = it != p.shapes.end() ? it->second->disc.c.norm() + it->second->disc.r : 1.0;
+        const double r =
+            it != p.shapes.end() ? it->second->disc.c.norm() + it->second->disc.r : 1.0;
         grow(a.position, r);
         if (a.goal) grow(*a.goal, r);
     }
@@ -64,7 +65,8 @@ void Editor::fit_view() {
     const Vec2 ext = (hi - lo).cwiseMax(Vec2(1e-3, 1e-3));
     camera_.px_per_m = 0.9 * std::min(strip / ext.x(), camera_.height / ext.y());
     const double strip_centre_px = left + 0.5 * strip;
-    camera_.centre = 0.5 * (lo + hi) - Vec2((strip_centre_px - 0.5 * camera_.width) / camera_.px_per_m, 0.0);
+    camera_.centre =
+        0.5 * (lo + hi) - Vec2((strip_centre_px - 0.5 * camera_.width) / camera_.px_per_m, 0.0);
 }
 
 const Rect* Editor::widget(const std::string& label) const {
@@ -115,7 +117,8 @@ void Editor::add_agent_at(const Vec2& world) {
         status_ = "no shapes in " + library_.directory().string();
         return;
     }
-    const std::string& shape = shape_names_[static_cast<std::size_t>(add_shape_) % shape_names_.size()];
+    const std::string& shape =
+        shape_names_[static_cast<std::size_t>(add_shape_) % shape_names_.size()];
     try {
         doc_->change([&](Scenario& s) {
             ScenarioAgent a;
@@ -154,7 +157,10 @@ void Editor::shortcuts() {
     if (io.WantTextInput) return;
     auto pressed = [](SDL_Scancode k) { return ImGui::IsKeyPressed(static_cast<int>(k), false); };
     if (io.KeyCtrl && pressed(SDL_SCANCODE_Z)) {
-        if (io.KeyShift) doc_->redo(); else doc_->undo();
+        if (io.KeyShift)
+            doc_->redo();
+        else
+            doc_->undo();
     } else if (io.KeyCtrl && pressed(SDL_SCANCODE_Y)) {
         doc_->redo();
     } else if (io.KeyCtrl && pressed(SDL_SCANCODE_S)) {
@@ -176,18 +182,22 @@ void Editor::shortcuts() {
 void Editor::scene_input() {
     const ImGuiIO& io = ImGui::GetIO();
     // Same pixel as ImGui's (floored) mouse position: use the precise one.
-    const Vec2 mouse = (std::floor(pointer_.x()) == io.MousePos.x && std::floor(pointer_.y()) == io.MousePos.y)
-                           ? pointer_
-                           : Vec2(io.MousePos.x, io.MousePos.y);
+    const Vec2 mouse =
+        (std::floor(pointer_.x()) == io.MousePos.x && std::floor(pointer_.y()) == io.MousePos.y)
+            ? pointer_
+            : Vec2(io.MousePos.x, io.MousePos.y);
     const bool over_ui = io.WantCaptureMouse;
     if (!over_ui && io.MouseWheel != 0.0f) camera_.zoom_at(mouse, std::pow(1.15, io.MouseWheel));
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+        ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
         if (!over_ui) camera_.pan_pixels(Vec2(io.MouseDelta.x, io.MouseDelta.y));
 
     const Vec2 world = camera_.to_world(mouse);
     if (!over_ui && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         switch (tool_) {
-            case Tool::add: add_agent_at(world); break;
+            case Tool::add:
+                add_agent_at(world);
+                break;
             case Tool::goal:
                 if (selected_ >= 0) {
                     const auto k = static_cast<std::size_t>(selected_);

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "matrvo/shape_library.hpp"
 #include "render/camera.hpp"
 #include "render/scene_view.hpp"
-#include "matrvo/shape_library.hpp"
 #include "ui/document.hpp"
 #include "ui/scene_runner.hpp"
 
@@ -19,13 +19,15 @@ namespace matrvo::ui {
 struct Rect {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     Vec2 centre() const { return Vec2(0.5 * (x0 + x1), 0.5 * (y0 + y1)); }
-    bool contains(const Vec2& p) const { return p.x() >= x0 && p.x() < x1 && p.y() >= y0 && p.y() < y1; }
+    bool contains(const Vec2& p) const {
+        return p.x() >= x0 && p.x() < x1 && p.y() >= y0 && p.y() < y1;
+    }
 };
 
 enum class Tool { select, add, goal };
 
 class Editor {
-public:
+  public:
     Editor(std::unique_ptr<Document> doc, int width, int height, int threads = 1);
 
     // One UI frame, between ImGui::NewFrame and ImGui::Render: panels, then scene input, then
@@ -63,7 +65,7 @@ public:
     // Screen rectangles of the panels drawn in the last frame, by window title.
     const std::map<std::string, Rect>& panels() const { return panels_; }
 
-private:
+  private:
     void sync_runner();
     void scene_input();
     void shortcuts();

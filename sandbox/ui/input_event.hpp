@@ -16,7 +16,7 @@ struct InputEvent {
     double wheel = 0.0;          // + zooms in
     int key = 0;                 // SDL scancode
     bool ctrl = false, shift = false, alt = false;
-    std::string text;            // UTF-8, text events
+    std::string text;  // UTF-8, text events
 };
 
 }  // namespace matrvo::ui

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "geometry/input_error.hpp"
 #include "geometry/angles.hpp"
-#include "matrvo/shape_file.hpp"
+#include "geometry/input_error.hpp"
 #include "matrvo/method.hpp"
+#include "matrvo/shape_file.hpp"
 #include "ui/editor.hpp"
 
 namespace matrvo::ui {
@@ -22,8 +22,9 @@ const char* policy_names[] = {"fixed", "velocity", "fit"};
 
 void Editor::panel_scenario() {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kLeftPanelWidth), static_cast<float>(camera_.height)),
-                             ImGuiCond_Always);
+    ImGui::SetNextWindowSize(
+        ImVec2(static_cast<float>(kLeftPanelWidth), static_cast<float>(camera_.height)),
+        ImGuiCond_Always);
     ImGui::Begin("Scenario", nullptr, kPanel);
     note_panel("Scenario");
     const Scenario& s = doc_->scenario();
@@ -125,15 +126,18 @@ void Editor::agent_properties() {
     ImGui::Text("Agent %d: %s", selected_, a.shape.c_str());
     float pos[2] = {static_cast<float>(a.position.x()), static_cast<float>(a.position.y())};
     if (ImGui::InputFloat2("position", pos, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
-        doc_->change([&](Scenario& s) { doc_->explicit_agent(s, k).position = Vec2(pos[0], pos[1]); });
+        doc_->change(
+            [&](Scenario& s) { doc_->explicit_agent(s, k).position = Vec2(pos[0], pos[1]); });
     float deg = static_cast<float>(a.heading * 180.0 / kPi);
     const bool moved = ImGui::SliderFloat("heading", &deg, -180.f, 180.f, "%.0f deg");
     if (ImGui::IsItemActivated()) doc_->begin_live();  // one undo step per slider drag
     if (moved)
         doc_->live([&](Scenario& s) { doc_->explicit_agent(s, k).heading = deg * kPi / 180.0; });
     track("heading");
-    if (a.goal) ImGui::Text("goal (%.2f, %.2f)", a.goal->x(), a.goal->y());
-    else ImGui::TextDisabled("no goal (Set goal tool, then click)");
+    if (a.goal)
+        ImGui::Text("goal (%.2f, %.2f)", a.goal->x(), a.goal->y());
+    else
+        ImGui::TextDisabled("no goal (Set goal tool, then click)");
     if (button("Rotate +15")) rotate_selected(kPi / 12);
     ImGui::SameLine();
     if (button("Rotate -15")) rotate_selected(-kPi / 12);
@@ -192,7 +196,8 @@ void Editor::panel_steering_params(const Scenario& s) {
 void Editor::panel_run() {
     const float w = static_cast<float>(kRightPanelWidth);
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(camera_.width) - w, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(w, 0.62f * static_cast<float>(camera_.height)), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(w, 0.62f * static_cast<float>(camera_.height)),
+                             ImGuiCond_Always);
     ImGui::Begin("Run", nullptr, kPanel);
     note_panel("Run");
     ImGui::PushItemWidth(-135);
@@ -203,7 +208,8 @@ void Editor::panel_run() {
     const auto methods = all_methods();
     if (ImGui::BeginCombo("method", std::string(method_name(s.params.method)).c_str())) {
         for (Method m : methods) {
-            if (ImGui::Selectable(std::string(method_name(m)).c_str(), static_cast<int>(m) == method))
+            if (ImGui::Selectable(std::string(method_name(m)).c_str(),
+                                  static_cast<int>(m) == method))
                 doc_->change([&](Scenario& sc) { sc.params.method = m; });
             track(std::string(method_name(m)).c_str());
         }
@@ -213,11 +219,14 @@ void Editor::panel_run() {
     float tau = static_cast<float>(s.params.tau), nd = static_cast<float>(s.params.neighbour_dist);
     int maxn = s.params.max_neighbours;
     ImGui::SliderFloat("tau (s)", &tau, 0.5f, 10.f, "%.1f");
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.tau = tau; });
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        doc_->change([&](Scenario& sc) { sc.params.tau = tau; });
     ImGui::SliderFloat("neighbour dist (m)", &nd, 1.f, 50.f, "%.0f");
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.neighbour_dist = nd; });
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        doc_->change([&](Scenario& sc) { sc.params.neighbour_dist = nd; });
     ImGui::SliderInt("max neighbours", &maxn, 1, 50);
-    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->change([&](Scenario& sc) { sc.params.max_neighbours = maxn; });
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        doc_->change([&](Scenario& sc) { sc.params.max_neighbours = maxn; });
     int policy = static_cast<int>(s.agent_defaults.heading_policy);
     if (ImGui::Combo("heading policy", &policy, policy_names, 3))
         doc_->change([&](Scenario& sc) {
@@ -296,7 +305,8 @@ void Editor::panel_shape_view() {
         return;
     }
     ImGui::SetNextItemWidth(110);
-    if (ImGui::BeginCombo("##viewshape", shape_names_[static_cast<std::size_t>(view_shape_)].c_str())) {
+    if (ImGui::BeginCombo("##viewshape",
+                          shape_names_[static_cast<std::size_t>(view_shape_)].c_str())) {
         for (std::size_t i = 0; i < shape_names_.size(); ++i)
             if (ImGui::Selectable(shape_names_[i].c_str(), static_cast<int>(i) == view_shape_))
                 view_shape_ = static_cast<int>(i);

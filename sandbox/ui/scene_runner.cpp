@@ -13,17 +13,23 @@ namespace {
 
 Representation representation_of(Method m) {
     switch (m) {
-        case Method::orca: return Representation::disc;
-        case Method::ervo: return Representation::ellipse;
-        default: return Representation::ctmat;
+        case Method::orca:
+            return Representation::disc;
+        case Method::ervo:
+            return Representation::ellipse;
+        default:
+            return Representation::ctmat;
     }
 }
 
 matrvo::Representation engine_representation(int r) {
     switch (r) {
-        case 0: return matrvo::Representation::disc;
-        case 1: return matrvo::Representation::ellipse;
-        default: return matrvo::Representation::ctmat;
+        case 0:
+            return matrvo::Representation::disc;
+        case 1:
+            return matrvo::Representation::ellipse;
+        default:
+            return matrvo::Representation::ctmat;
     }
 }
 
@@ -44,7 +50,8 @@ SceneRunner::SceneRunner() = default;
 SceneRunner::~SceneRunner() = default;
 
 void SceneRunner::reset(const LoadedScenario& ls, int threads) {
-    world_ = std::make_unique<World>(ls, WorldOptions{ls.scenario.params.method, std::max(1, threads)});
+    world_ =
+        std::make_unique<World>(ls, WorldOptions{ls.scenario.params.method, std::max(1, threads)});
     auditor_ = std::make_unique<Auditor>();
     selected_rep_ = representation_of(ls.scenario.params.method);
     obstacles_.clear();
@@ -149,7 +156,8 @@ void SceneRunner::highlight() {
         }
         if (!audit_enabled) continue;
         for (std::size_t k : {a, b})
-            if (highlight_[k] == render::Highlight::none) highlight_[k] = render::Highlight::false_positive;
+            if (highlight_[k] == render::Highlight::none)
+                highlight_[k] = render::Highlight::false_positive;
     }
 }
 
@@ -164,7 +172,8 @@ int SceneRunner::pick(const Vec2& p) const {
         bool in = false;
         for (std::size_t a = 0, b = o.size() - 1; a < o.size(); b = a++)
             if ((o[a].y() > local.y()) != (o[b].y() > local.y()) &&
-                local.x() < (o[b].x() - o[a].x()) * (local.y() - o[a].y()) / (o[b].y() - o[a].y()) + o[a].x())
+                local.x() < (o[b].x() - o[a].x()) * (local.y() - o[a].y()) / (o[b].y() - o[a].y()) +
+                                o[a].x())
                 in = !in;
         if (in) return k;
     }

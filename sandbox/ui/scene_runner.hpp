@@ -12,11 +12,11 @@
 #include <utility>
 #include <vector>
 
-#include "render/scene_view.hpp"
-#include "matrvo/scenario.hpp"
 #include "matrvo/audit.hpp"
 #include "matrvo/broad_phase.hpp"
+#include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
+#include "render/scene_view.hpp"
 
 namespace matrvo::ui {
 
@@ -45,11 +45,12 @@ struct RunStats {
 };
 
 class SceneRunner {
-public:
+  public:
     SceneRunner();
     ~SceneRunner();
 
-    // Rebuilds the world at t = 0 from a prepared scenario, with the scenario's method. Threads >= 1.
+    // Rebuilds the world at t = 0 from a prepared scenario, with the scenario's method. Threads
+    // >= 1.
     void reset(const LoadedScenario& scenario, int threads);
     void step();  // audit of the current state (if enabled), one World tick, highlights
     bool audit_enabled = true;
@@ -67,7 +68,7 @@ public:
     // Snapshot for the renderer. `selected` is an agent index or -1.
     void fill_view(render::SceneView& view, int selected) const;
 
-private:
+  private:
     void highlight();
     void copy_stats();
 

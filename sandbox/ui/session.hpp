@@ -20,18 +20,29 @@ struct Target {
 };
 
 struct SessionStep {
-    enum class Kind { move, press, release, click, drag, wheel, key, text, wait, screenshot, save }
-        kind = Kind::wait;
+    enum class Kind {
+        move,
+        press,
+        release,
+        click,
+        drag,
+        wheel,
+        key,
+        text,
+        wait,
+        screenshot,
+        save
+    } kind = Kind::wait;
     std::optional<double> at;  // absolute time (s since start); the step waits until then
     Target target, to;         // `to`: end of a drag
     int button = 0;
-    int steps = 8;             // drag: intermediate moves
-    double amount = 0.0;       // wheel delta; wait seconds
-    int frames = 0;            // wait frames
-    int key = 0;               // SDL scancode
+    int steps = 8;        // drag: intermediate moves
+    double amount = 0.0;  // wheel delta; wait seconds
+    int frames = 0;       // wait frames
+    int key = 0;          // SDL scancode
     bool ctrl = false, shift = false, alt = false;
-    std::string text;          // text to type; screenshot name; save path (relative to
-                               // --out, no ".."; "" = the scenario)
+    std::string text;  // text to type; screenshot name; save path (relative to
+                       // --out, no ".."; "" = the scenario)
 };
 
 struct Session {
@@ -45,14 +56,14 @@ Session load_session(const std::filesystem::path& file);
 
 // Collects live events (screen coordinates) with their time and writes a session file.
 class SessionRecorder {
-public:
+  public:
     void add(const InputEvent& e, double time);
     void add_screenshot(const std::string& name, double time);
     // Temporary file + rename. Throws InputError when it cannot be written.
     void save(const std::filesystem::path& file) const;
     std::size_t size() const { return events_.size(); }
 
-private:
+  private:
     std::vector<std::string> events_;  // serialised JSON objects
 };
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "matrvo/ctmat_builder.hpp"
-#include "shape/proxies.hpp"
-#include "matrvo/shape_file.hpp"
 #include "../shape/test_ctmat_shapes.hpp"
+#include "matrvo/ctmat_builder.hpp"
+#include "matrvo/shape_file.hpp"
+#include "shape/proxies.hpp"
 
 namespace {
 

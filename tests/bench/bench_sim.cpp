@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "matrvo/shape_library.hpp"
 #include "bench/bench_scenes.hpp"
-#include "steer/neighbour_grid.hpp"
+#include "matrvo/shape_library.hpp"
 #include "matrvo/simulation.hpp"
+#include "steer/neighbour_grid.hpp"
 
 namespace matrvo {
 namespace {
@@ -21,7 +21,8 @@ const std::vector<ShapePtr>& mixed_shapes() {
         CtmatOptions opt;
         opt.max_tuples = 3;
         std::vector<ShapePtr> out;
-        for (const char* n : {"sedan", "bicycle", "pedestrian", "wheelchair", "l_robot", "motorcycle"})
+        for (const char* n :
+             {"sedan", "bicycle", "pedestrian", "wheelchair", "l_robot", "motorcycle"})
             out.push_back(lib.get(n, opt));
         return out;
     }();
@@ -64,7 +65,9 @@ struct Cloud {
     std::size_t kdtree_get_point_count() const { return pts.size(); }
     double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
     template <class B>
-    bool kdtree_get_bbox(B&) const { return false; }
+    bool kdtree_get_bbox(B&) const {
+        return false;
+    }
 };
 
 std::vector<Vec2> lattice_points(int n) {
@@ -90,8 +93,8 @@ void BM_NeighbourGrid(benchmark::State& state) {
 BENCHMARK(BM_NeighbourGrid)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 void BM_NanoflannKdTree(benchmark::State& state) {
-    using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
-                                                     Cloud, 2>;
+    using Tree =
+        nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2>;
     const int n = static_cast<int>(state.range(0));
     Cloud cloud{lattice_points(n)};
     std::vector<std::uint32_t> idx(11);

@@ -63,7 +63,8 @@ TEST(EditorSession, AddingAnAgentByClicksAndSavingStoresItAtTheClickedPoint) {
         {"type": "click", "widget": "Add agent"},
         {"type": "click", "scene": [2.375, 6.5]},
         {"type": "screenshot", "name": "added"},
-        {"type": "save"}]})", "inline");
+        {"type": "save"}]})",
+                                    "inline");
     std::ostringstream log;
     EXPECT_EQ(app.play(s, log), 0) << log.str();
     EXPECT_TRUE(fs::exists(dir / "added.png"));
@@ -87,7 +88,8 @@ TEST(EditorSession, DragMovesAnAgentAndUndoRestoresIt) {
         {"type": "drag", "from": {"scene": [-10, 0]}, "to": {"scene": [-6, 3]}, "steps": 5},
         {"type": "save", "path": "moved.json"},
         {"type": "key", "key": "Z", "ctrl": true},
-        {"type": "save", "path": "undone.json"}]})", "inline");
+        {"type": "save", "path": "undone.json"}]})",
+                                    "inline");
     std::ostringstream log;
     EXPECT_EQ(app.play(s, log), 0) << log.str();
     const auto moved = load_scenario(dir / "moved.json", default_shapes_dir());
@@ -104,7 +106,8 @@ TEST(EditorSession, RunControlsAdvanceTheSimulation) {
     const Session s = parse_session(R"({"events": [
         {"type": "click", "widget": "Step"}, {"type": "click", "widget": "Step"},
         {"type": "click", "widget": "Play"}, {"type": "wait", "frames": 10},
-        {"type": "key", "key": "Space"}]})", "inline");
+        {"type": "key", "key": "Space"}]})",
+                                    "inline");
     std::ostringstream log;
     app.play(s, log);
     const int steps = app.editor().runner().stats().steps;
@@ -142,14 +145,15 @@ TEST(EditorSave, AFailedCtrlSIsCountedInASession) {
     const fs::path scn = write_scenario(dir);
     App app(options(scn, dir));
     const Session add = parse_session(R"({"events": [
-        {"type": "click", "widget": "Add agent"}, {"type": "click", "scene": [0, 5]}]})", "inline");
+        {"type": "click", "widget": "Add agent"}, {"type": "click", "scene": [0, 5]}]})",
+                                      "inline");
     std::ostringstream log, errors;
     ASSERT_EQ(app.play(add, log, errors), 0) << errors.str();
     // The scenario's own file replaced by a directory: the save must fail, not replace it.
     fs::remove(scn);
     fs::create_directories(scn / "inner");
-    const Session save = parse_session(
-        R"({"events": [{"type": "key", "key": "S", "ctrl": true}]})", "inline");
+    const Session save =
+        parse_session(R"({"events": [{"type": "key", "key": "S", "ctrl": true}]})", "inline");
     EXPECT_EQ(app.play(save, log, errors), 1);
     EXPECT_NE(errors.str().find("is a directory, not a regular file"), std::string::npos)
         << errors.str();
@@ -175,7 +179,8 @@ TEST(EditorSave, FailedWriteLeavesTheOldFileIntact) {
     const std::string before = slurp(scn);
     App app(options(scn, dir));
     const Session add = parse_session(R"({"events": [
-        {"type": "click", "widget": "Add agent"}, {"type": "click", "scene": [0, 5]}]})", "inline");
+        {"type": "click", "widget": "Add agent"}, {"type": "click", "scene": [0, 5]}]})",
+                                      "inline");
     std::ostringstream log;
     app.play(add, log);
     // Simulate a full disk: files may not grow beyond 64 bytes (works for root too).
@@ -220,7 +225,8 @@ TEST(EditorPanels, PanelsAreDrawnWithText) {
     }
     // Outside the panels, in the middle of the scene strip far from the agents: background or
     // grid only, no panel pixels.
-    const int x = (static_cast<int>(panels.at("Scenario").x1) + static_cast<int>(panels.at("Run").x0)) / 2;
+    const int x =
+        (static_cast<int>(panels.at("Scenario").x1) + static_cast<int>(panels.at("Run").x0)) / 2;
     const Vec2 s = app.editor().camera().to_screen(Vec2(0, 0));
     const int y = static_cast<int>(s.y()) - 100;
     const std::size_t i = (static_cast<std::size_t>(y) * app.width() + x) * 4;
@@ -229,17 +235,21 @@ TEST(EditorPanels, PanelsAreDrawnWithText) {
 
 TEST(SessionFile, BadEventsAreReportedWithTheirPath) {
     try {
-        parse_session(R"({"events": [{"type": "click", "scene": [0, 0]}, {"type": "jump"}]})", "s.json");
+        parse_session(R"({"events": [{"type": "click", "scene": [0, 0]}, {"type": "jump"}]})",
+                      "s.json");
         FAIL();
     } catch (const InputError& e) {
         EXPECT_EQ(e.file(), "s.json");
         EXPECT_EQ(e.field(), "/events/1/type");
     }
-    EXPECT_THROW(parse_session(R"({"events": [{"type": "key", "key": "NoSuchKey"}]})", "s"), InputError);
+    EXPECT_THROW(parse_session(R"({"events": [{"type": "key", "key": "NoSuchKey"}]})", "s"),
+                 InputError);
     EXPECT_THROW(parse_session(R"({"events": [{"type": "move"}]})", "s"), InputError);
-    EXPECT_THROW(parse_session(R"({"events": [{"type": "screenshot", "name": "../x"}]})", "s"), InputError);
+    EXPECT_THROW(parse_session(R"({"events": [{"type": "screenshot", "name": "../x"}]})", "s"),
+                 InputError);
     EXPECT_THROW(parse_session("[1, 2", "s"), InputError);
-    const Session ok = parse_session(R"([{"type": "wait", "seconds": 0.5}, {"type": "key", "key": "Space"}])", "s");
+    const Session ok = parse_session(
+        R"([{"type": "wait", "seconds": 0.5}, {"type": "key", "key": "Space"}])", "s");
     ASSERT_EQ(ok.steps.size(), 2u);
     EXPECT_EQ(ok.steps[1].key, key_from_name("Space"));
 }

@@ -85,11 +85,11 @@ TEST(Render, AgentPixelsWhereAgentsAreAndBackgroundElsewhere) {
             const double da = std::max(std::abs(la.x()), std::abs(la.y())) - 1.0;  // square
             const Vec2 lb = w - b.position;
             const double box = std::max(std::abs(lb.x()), std::abs(lb.y())) - 2.0;
-            const double notch = -std::max(std::max(-lb.x(), lb.x() - 2.0),
-                                           std::max(-lb.y(), lb.y() - 2.0));
+            const double notch =
+                -std::max(std::max(-lb.x(), lb.x() - 2.0), std::max(-lb.y(), lb.y() - 2.0));
             const double db = std::max(box, notch);  // inside the box and outside the notch
             const Rgba p = pixel(img, x, y);
-            const double margin = 0.15;             // 1.5 px
+            const double margin = 0.15;  // 1.5 px
             if (da < -margin) {
                 EXPECT_EQ(p, red) << x << "," << y;
                 ++inside_checked;
@@ -101,7 +101,7 @@ TEST(Render, AgentPixelsWhereAgentsAreAndBackgroundElsewhere) {
                 ++outside_checked;
             }
         }
-    EXPECT_GT(inside_checked, 300);   // 4 m^2 + 12 m^2 at 100 px/m^2, minus the margins
+    EXPECT_GT(inside_checked, 300);  // 4 m^2 + 12 m^2 at 100 px/m^2, minus the margins
     EXPECT_GT(outside_checked, W * H / 2);
 }
 
@@ -187,7 +187,8 @@ TEST(Shaders, CompileFailureNamesTheFileAndCarriesTheLog) {
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(default_shader_dir() / "poly.vert", dir / "broken.vert",
                                std::filesystem::copy_options::overwrite_existing);
-    std::ofstream(dir / "broken.frag") << "#version 450 core\nout vec4 o;\nvoid main() { o = nope; }\n";
+    std::ofstream(dir / "broken.frag")
+        << "#version 450 core\nout vec4 o;\nvoid main() { o = nope; }\n";
     try {
         load_program(dir, "broken");
         FAIL() << "expected ShaderError";

@@ -7,13 +7,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "render/scene_view.hpp"
+#include "matrvo/audit.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/shape_library.hpp"
+#include "matrvo/world.hpp"
+#include "render/scene_view.hpp"
 #include "ui/app.hpp"
 #include "ui/scene_runner.hpp"
-#include "matrvo/audit.hpp"
-#include "matrvo/world.hpp"
 
 namespace matrvo::ui {
 namespace {
@@ -135,8 +135,10 @@ TEST(EditorRun, HighlightsExactContactRedAndDiscFalsePositivesOrange) {
     const World& w = *run.world();
     EXPECT_EQ(run.stats().exact_contacts_now, static_cast<int>(w.colliding_pairs().size()));
     for (const auto& [a, b] : w.colliding_pairs()) {
-        EXPECT_EQ(v.agents[static_cast<std::size_t>(a)].highlight, render::Highlight::exact_contact);
-        EXPECT_EQ(v.agents[static_cast<std::size_t>(b)].highlight, render::Highlight::exact_contact);
+        EXPECT_EQ(v.agents[static_cast<std::size_t>(a)].highlight,
+                  render::Highlight::exact_contact);
+        EXPECT_EQ(v.agents[static_cast<std::size_t>(b)].highlight,
+                  render::Highlight::exact_contact);
     }
     EXPECT_EQ(v.agents[4].highlight, render::Highlight::none);
 }

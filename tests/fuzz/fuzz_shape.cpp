@@ -9,9 +9,9 @@
 #include <string>
 
 #include "geometry/input_error.hpp"
-#include "matrvo/tuple.hpp"
 #include "matrvo/ctmat_measure.hpp"
 #include "matrvo/shape_file.hpp"
+#include "matrvo/tuple.hpp"
 
 namespace {
 

@@ -66,8 +66,8 @@ TEST(WrapPi, AgreesWithLongDoubleReductionAndStaysInRange) {
         const double a = u(rng);
         const double w = wrap_pi(a);
         ASSERT_LE(std::abs(w), kPi) << a;
-        const long double k = std::round((static_cast<long double>(a) - w) /
-                                         static_cast<long double>(kTwoPi));
+        const long double k =
+            std::round((static_cast<long double>(a) - w) / static_cast<long double>(kTwoPi));
         // a - w is a whole number of (double) 2 pi turns, to the precision of a.
         EXPECT_NEAR(static_cast<double>(a - w - k * static_cast<long double>(kTwoPi)), 0.0, 1e-12)
             << a;

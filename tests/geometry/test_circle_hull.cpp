@@ -33,8 +33,10 @@ double brute_signed_distance(const std::vector<Circle>& cs, const Vec2& p, int d
     double lo = best_a - step, hi = best_a + step;
     for (int it = 0; it < 100; ++it) {
         const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (g(m1) < g(m2)) lo = m1;
-        else hi = m2;
+        if (g(m1) < g(m2))
+            lo = m1;
+        else
+            hi = m2;
     }
     return std::max(best, g(0.5 * (lo + hi)));
 }

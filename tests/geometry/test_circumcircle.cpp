@@ -7,7 +7,9 @@
 namespace matrvo {
 namespace {
 
-double u(std::mt19937_64& rng) { return std::uniform_real_distribution<double>(-3, 3)(rng); }
+double u(std::mt19937_64& rng) {
+    return std::uniform_real_distribution<double>(-3, 3)(rng);
+}
 
 TEST(Circumcircle, PassesThroughTheThreeVertices) {
     std::mt19937_64 rng(7);
@@ -15,7 +17,8 @@ TEST(Circumcircle, PassesThroughTheThreeVertices) {
         const Vec2 a(u(rng), u(rng)), b(u(rng), u(rng)), c(u(rng), u(rng));
         const auto cc = circumcircle(a, b, c);
         if (!cc) continue;
-        for (const Vec2* p : {&a, &b, &c}) EXPECT_NEAR((*p - cc->c).norm(), cc->r, 1e-9 * cc->r) << n;
+        for (const Vec2* p : {&a, &b, &c})
+            EXPECT_NEAR((*p - cc->c).norm(), cc->r, 1e-9 * cc->r) << n;
     }
 }
 

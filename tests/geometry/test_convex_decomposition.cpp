@@ -48,7 +48,10 @@ void check_decomposition(const Polygon& outline, std::mt19937_64& rng) {
     // Union = outline: a point clearly inside the outline lies in exactly one piece (interiors
     // are disjoint), a point clearly outside lies in none.
     Vec2 lo = outline[0], hi = outline[0];
-    for (const Vec2& v : outline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+    for (const Vec2& v : outline) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
     std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y());
     const double margin = 1e-7 * (hi - lo).norm();
     for (int k = 0; k < 2000; ++k) {
@@ -76,7 +79,8 @@ TEST(ConvexDecomposition, LShapeBothOrientations) {
 TEST(ConvexDecomposition, LargeConvexIsSplitIntoEightVertexPieces) {
     std::mt19937_64 rng(2);
     Polygon circle;
-    for (int k = 0; k < 40; ++k) circle.emplace_back(std::cos(k * 0.05 * M_PI), std::sin(k * 0.05 * M_PI));
+    for (int k = 0; k < 40; ++k)
+        circle.emplace_back(std::cos(k * 0.05 * M_PI), std::sin(k * 0.05 * M_PI));
     check_decomposition(circle, rng);
     EXPECT_EQ(split_convex(circle, 8).size(), 7u);  // fan: 1 + 6 per piece after the first
 }

@@ -37,8 +37,7 @@ TEST(EllipsePolygon, ContainsEllipseAndEdgesAreTangent) {
             const Vec2 q = e.c + rotate(Vec2(e.a * std::cos(t), e.b * std::sin(t)),
                                         std::cos(e.angle), std::sin(e.angle));
             ASSERT_TRUE(ellipse_contains(e, q, 1e-9));
-            for (int i = 0; i < k; ++i)
-                ASSERT_GE(cross(p[(i + 1) % k] - p[i], q - p[i]), -1e-9);
+            for (int i = 0; i < k; ++i) ASSERT_GE(cross(p[(i + 1) % k] - p[i], q - p[i]), -1e-9);
         }
     }
 }

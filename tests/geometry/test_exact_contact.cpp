@@ -1,7 +1,7 @@
 // Exact contact against independent references: Box2D's b2Distance on radius-0 copies, and
 // brute-force sampling of the sweep.
-#include <box2d/box2d.h>
 #include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -63,9 +63,9 @@ TEST(Minkowski, TupleFastPathMatchesBruteForce) {
     for (int trial = 0; trial < 5000; ++trial) {
         auto b = random_circles(rng, 2, false);
         auto a = random_circles(rng, 2, false);
-        if (trial % 10 == 0) b[1] = b[0];                 // one-circle tuple
+        if (trial % 10 == 0) b[1] = b[0];  // one-circle tuple
         if (trial % 13 == 0) a[1] = a[0];
-        if (trial % 7 == 0) {                             // axis-aligned, parallel edges
+        if (trial % 7 == 0) {  // axis-aligned, parallel edges
             b[1].c = b[0].c + Vec2(2, 0);
             b[1].r = b[0].r;
             a[1].c = a[0].c + Vec2(-1, 0);
@@ -93,9 +93,11 @@ TEST(Minkowski, TupleHullDifferenceMatchesGeneralMerge) {
         if (trial % 5 == 0) {  // A a rotated / reflected copy of B: parallel edges
             const double t = trial % 10 == 0 ? M_PI : ang(rng);
             const Vec2 o(ang(rng), ang(rng));
-            for (int k = 0; k < 2; ++k) a[k] = {rotate(b[k].c, std::cos(t), std::sin(t)) + o, b[k].r};
+            for (int k = 0; k < 2; ++k)
+                a[k] = {rotate(b[k].c, std::cos(t), std::sin(t)) + o, b[k].r};
         }
-        if (trial % 11 == 0) a[1].r = a[0].r + (a[1].c - a[0].c).norm() * (1 - 1e-13);  // nearly nested
+        if (trial % 11 == 0)
+            a[1].r = a[0].r + (a[1].c - a[0].c).norm() * (1 - 1e-13);  // nearly nested
         TupleHull hb, ha;
         tuple_hull(b[0], b[1], hb);
         tuple_hull(a[0], a[1], ha);

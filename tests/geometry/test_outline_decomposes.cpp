@@ -8,10 +8,10 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/convex_decomposition.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/outline_check.hpp"
 #include "matrvo/polygon.hpp"
-#include "geometry/convex_decomposition.hpp"
 
 namespace matrvo {
 namespace {

@@ -11,7 +11,9 @@
 namespace matrvo {
 namespace {
 
-Vec2 dir(double a) { return Vec2(std::cos(a), std::sin(a)); }
+Vec2 dir(double a) {
+    return Vec2(std::cos(a), std::sin(a));
+}
 
 std::vector<Circle> random_circles(std::mt19937& rng, int n, double extent, double rmax) {
     std::uniform_real_distribution<double> u(-extent, extent), ur(0.0, rmax);
@@ -183,8 +185,8 @@ TEST(SweptTuple, CopyOutsideTheIntervalIsNotContained) {
     const auto s = swept_tuple(big, small, 0.0, a1, 1);
     const double t = 2 * a1;
     EXPECT_FALSE(hull_contains_circle(s, {rotate(small.c, std::cos(t), std::sin(t)), small.r}));
-    EXPECT_FALSE(hull_contains_circle(s, {rotate(small.c, std::cos(-0.01), std::sin(-0.01)),
-                                          small.r}));
+    EXPECT_FALSE(
+        hull_contains_circle(s, {rotate(small.c, std::cos(-0.01), std::sin(-0.01)), small.r}));
 }
 
 }  // namespace

@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double u01(std::mt19937_64& rng) { return std::uniform_real_distribution<double>(0, 1)(rng); }
+double u01(std::mt19937_64& rng) {
+    return std::uniform_real_distribution<double>(0, 1)(rng);
+}
 
 Tuple random_tuple(std::mt19937_64& rng) {
     Tuple t;
@@ -74,7 +76,8 @@ TEST(Tuple, SegmentContainmentIsBothEnds) {
         const Tuple t = random_tuple(rng);
         const Vec2 p(6 * u01(rng) - 3, 6 * u01(rng) - 3), q(6 * u01(rng) - 3, 6 * u01(rng) - 3);
         bool all = true;
-        for (int k = 0; k <= 200; ++k) all = all && tuple_contains(t, p + (k / 200.0) * (q - p), 1e-12);
+        for (int k = 0; k <= 200; ++k)
+            all = all && tuple_contains(t, p + (k / 200.0) * (q - p), 1e-12);
         EXPECT_EQ(tuple_contains_segment(t, p, q, 1e-12), all) << n;
     }
 }
@@ -107,11 +110,13 @@ TEST(Tuple, AreaMatchesFormulaAndGrid) {
 }
 
 TEST(Tuple, UnionAreaInclusionExclusion) {
-    // Two disjoint tuples: sum. A tuple and a copy: once. Two equal overlapping discs: lens formula.
+    // Two disjoint tuples: sum. A tuple and a copy: once. Two equal overlapping discs: lens
+    // formula.
     const Tuple a{{Vec2(0, 0), 1.0}, {Vec2(3, 0), 0.5}};
     const Tuple b{{Vec2(0, 5), 0.7}, {Vec2(2, 7), 0.2}};
     const Tuple ab[] = {a, b};
-    EXPECT_NEAR(tuples_union_area(ab), tuple_area(a) + tuple_area(b), 1e-4 * (tuple_area(a) + tuple_area(b)));
+    EXPECT_NEAR(tuples_union_area(ab), tuple_area(a) + tuple_area(b),
+                1e-4 * (tuple_area(a) + tuple_area(b)));
     const Tuple aa[] = {a, a};
     EXPECT_NEAR(tuples_union_area(aa), tuple_area(a), 1e-4 * tuple_area(a));
     const double r = 1.0, d = 1.0;

@@ -83,8 +83,10 @@ double hull_excess(const Disc& a, const Disc& b, const Vec& p) {
     double lo = 0.0, hi = 1.0;
     for (int k = 0; k < 200; ++k) {
         const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (f(m1) < f(m2)) hi = m2;
-        else lo = m1;
+        if (f(m1) < f(m2))
+            hi = m2;
+        else
+            lo = m1;
     }
     return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
 }
@@ -120,11 +122,13 @@ TEST(CmdCtmatCheck, HullAreaKnownAnswers) {
 void check_shape_json(const json& s) {
     SCOPED_TRACE(s.at("name").get<std::string>());
     std::vector<Vec> poly;
-    for (const auto& v : s.at("polygon")) poly.push_back({v.at(0).get<double>(), v.at(1).get<double>()});
+    for (const auto& v : s.at("polygon"))
+        poly.push_back({v.at(0).get<double>(), v.at(1).get<double>()});
     ASSERT_GE(poly.size(), 3u);
     std::vector<Disc> circles;
     for (const auto& c : s.at("circles"))
-        circles.push_back({{c.at("x").get<double>(), c.at("y").get<double>()}, c.at("r").get<double>()});
+        circles.push_back(
+            {{c.at("x").get<double>(), c.at("y").get<double>()}, c.at("r").get<double>()});
     ASSERT_FALSE(circles.empty());
     std::vector<std::pair<int, int>> tuples;
     for (const auto& t : s.at("tuples")) {
@@ -162,7 +166,8 @@ void check_shape_json(const json& s) {
             const double t = m / 40.0;
             const Vec x = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
             double best = 1e300;
-            for (const auto& [i, j] : tuples) best = std::min(best, hull_excess(circles[i], circles[j], x));
+            for (const auto& [i, j] : tuples)
+                best = std::min(best, hull_excess(circles[i], circles[j], x));
             ASSERT_LE(best, tol) << "vertex " << k << " t " << t;
         }
     }
@@ -271,7 +276,8 @@ TEST(CmdCtmat, BadFileIsReportedAndTheOthersStillProcessed) {
     const fs::path bad = tmp_dir() / "bowtie.json";
     std::ofstream(bad) << R"({"name": "bowtie", "vertices": [[0,0],[1,1],[1,0],[0,1]]})";
     const fs::path missing = tmp_dir() / "does_not_exist.json";
-    const CliRun r = run_ctmat("'" + bad.string() + "' '" + missing.string() + "' '" + shape("bus") + "'");
+    const CliRun r =
+        run_ctmat("'" + bad.string() + "' '" + missing.string() + "' '" + shape("bus") + "'");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find(bad.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("not simple"), std::string::npos) << r.err;
@@ -297,10 +303,11 @@ TEST(CmdCtmat, BadOptionsFail) {
 }
 
 TEST(CmdCtmat, MaxTuplesCapsTheCount) {
-    const CliRun r = run_ctmat("--json --max-tuples 1 '" + shape("l_robot") + "' '" + shape("forklift") + "'");
+    const CliRun r =
+        run_ctmat("--json --max-tuples 1 '" + shape("l_robot") + "' '" + shape("forklift") + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     const json doc = json::parse(r.out);  // a named document: a range over a temporary's member
-                                           // would outlive the temporary
+                                          // would outlive the temporary
     for (const auto& s : doc["shapes"]) {
         EXPECT_EQ(s["tuples"].size(), 1u);
         check_shape_json(s);
@@ -311,7 +318,7 @@ TEST(CmdCtmat, SvgPicturesAreWrittenIntoANewDirectory) {
     const fs::path dir = tmp_dir() / "svg" / "nested";
     fs::remove_all(tmp_dir() / "svg");
     const CliRun r = run_ctmat("--svg '" + dir.string() + "' --json '" + shape("sedan") + "' '" +
-                      shape("forklift") + "'");
+                               shape("forklift") + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     const json doc = json::parse(r.out);
     std::vector<std::string> files;
@@ -324,7 +331,8 @@ TEST(CmdCtmat, SvgPicturesAreWrittenIntoANewDirectory) {
         EXPECT_NE(svg.find("</svg>"), std::string::npos);
         auto count = [&svg](const std::string& needle) {
             std::size_t n = 0;
-            for (auto p = svg.find(needle); p != std::string::npos; p = svg.find(needle, p + 1)) ++n;
+            for (auto p = svg.find(needle); p != std::string::npos; p = svg.find(needle, p + 1))
+                ++n;
             return n;
         };
         // One element per tuple and per medial circle, plus the proxies and a legend.
@@ -338,7 +346,8 @@ TEST(CmdCtmat, SvgPicturesAreWrittenIntoANewDirectory) {
 }
 
 TEST(CmdCtmat, DirectoryArgumentMeansItsShapeFiles) {
-    const CliRun r = run_ctmat("--json '" + (fs::path(MATRVO_ASSETS_DIR) / "shapes").string() + "'");
+    const CliRun r =
+        run_ctmat("--json '" + (fs::path(MATRVO_ASSETS_DIR) / "shapes").string() + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(json::parse(r.out)["shapes"].size(), shipped_names().size());
 }

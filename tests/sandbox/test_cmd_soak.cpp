@@ -2,8 +2,8 @@
 // and the command's report on tiny runs (fields present, memory figures plausible, bad input).
 #include <gtest/gtest.h>
 
-#include "sandbox/shell_command.hpp"
 #include <sys/wait.h>
+#include "sandbox/shell_command.hpp"
 
 #include <array>
 #include <cstdio>

@@ -7,11 +7,11 @@
 #include <numbers>
 #include <random>
 
-#include "matrvo/polygon.hpp"
 #include "matrvo/ctmat_builder.hpp"
 #include "matrvo/ctmat_measure.hpp"
-#include "shape/proxies.hpp"
+#include "matrvo/polygon.hpp"
 #include "matrvo/shape_file.hpp"
+#include "shape/proxies.hpp"
 #include "test_ctmat_shapes.hpp"
 
 namespace matrvo {
@@ -23,7 +23,8 @@ constexpr double kRelTol = 1e-9;  // containment tolerance relative to the shape
 
 ::testing::AssertionResult builds_and_contains(const Polygon& poly, const CtmatOptions& o = {}) {
     const Ctmat ct = build_ctmat(poly, o);
-    if (ct.circles.empty() || ct.tuples.empty()) return ::testing::AssertionFailure() << "empty CTMAT";
+    if (ct.circles.empty() || ct.tuples.empty())
+        return ::testing::AssertionFailure() << "empty CTMAT";
     for (const TupleIndex& t : ct.tuples) {
         if (t.i < 0 || t.j < 0 || t.i >= static_cast<int>(ct.circles.size()) ||
             t.j >= static_cast<int>(ct.circles.size()))
@@ -37,7 +38,9 @@ constexpr double kRelTol = 1e-9;  // containment tolerance relative to the shape
     return ::testing::AssertionSuccess();
 }
 
-double ratio(const Ctmat& ct, const Polygon& poly) { return ctmat_area(ct) / area(poly); }
+double ratio(const Ctmat& ct, const Polygon& poly) {
+    return ctmat_area(ct) / area(poly);
+}
 
 TEST(Ctmat, HandShapesAreContained) {
     for (const auto& [name, poly] : hand_shapes()) EXPECT_TRUE(builds_and_contains(poly)) << name;
@@ -103,7 +106,8 @@ TEST(Ctmat, ConvexPolygonsAreCoveredTightly) {
 
 TEST(Ctmat, NearCircleCollapsesToOneCircle) {
     Polygon p;
-    for (int k = 0; k < 40; ++k) p.emplace_back(std::cos(2 * kPi * k / 40), std::sin(2 * kPi * k / 40));
+    for (int k = 0; k < 40; ++k)
+        p.emplace_back(std::cos(2 * kPi * k / 40), std::sin(2 * kPi * k / 40));
     CtmatOptions o;
     o.sample_spacing = 1.0;  // vertices only: all of them lie on one circle
     const Ctmat ct = build_ctmat(p, o);
@@ -116,7 +120,8 @@ TEST(Ctmat, NearCircleCollapsesToOneCircle) {
 TEST(Ctmat, RedundantTuplesArePruned) {
     // A fine 64-gon: its central circle alone holds it once grown, the ear tuples are dropped.
     Polygon p;
-    for (int k = 0; k < 64; ++k) p.emplace_back(std::cos(2 * kPi * k / 64), 0.999 * std::sin(2 * kPi * k / 64));
+    for (int k = 0; k < 64; ++k)
+        p.emplace_back(std::cos(2 * kPi * k / 64), 0.999 * std::sin(2 * kPi * k / 64));
     const Ctmat ct = build_ctmat(p);
     EXPECT_EQ(ct.tuples.size(), 1u);
     EXPECT_LT(ratio(ct, p), 1.01);
@@ -126,7 +131,9 @@ TEST(Ctmat, RedundantTuplesArePruned) {
 TEST(Ctmat, SedanTargetWithTwoTuples) {
     CtmatOptions o;
     o.max_tuples = 2;
-    for (const Polygon& p : {sedan(), load_shape_file(std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes/sedan.json").vertices}) {
+    for (const Polygon& p :
+         {sedan(), load_shape_file(std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes/sedan.json")
+                       .vertices}) {
         const Ctmat ct = build_ctmat(p, o);
         EXPECT_LE(ct.tuples.size(), 2u);
         EXPECT_LE(ratio(ct, p), 1.30);
@@ -150,7 +157,8 @@ TEST(Ctmat, MaxTuplesReducesCountAndKeepsContainment) {
             if (full > static_cast<std::size_t>(cap)) {
                 EXPECT_LT(ct.tuples.size(), full) << name;
             }
-            EXPECT_TRUE(contains_polygon(ct, poly, kRelTol * shape_size(poly))) << name << " cap " << cap;
+            EXPECT_TRUE(contains_polygon(ct, poly, kRelTol * shape_size(poly)))
+                << name << " cap " << cap;
         }
     }
 }
@@ -173,7 +181,8 @@ TEST(Ctmat, ShippedShapesContainedAndTighterThanProxies) {
         if (rd > 1.6) {  // elongated shapes: far below the disc
             EXPECT_LT(rc, 0.8 * rd) << def.name;
         }
-        std::printf("%-16s tuples %2zu  ctmat %.3f  ellipse %.3f  disc %.3f\n", def.name.c_str(), ct.tuples.size(), rc, re, rd);
+        std::printf("%-16s tuples %2zu  ctmat %.3f  ellipse %.3f  disc %.3f\n", def.name.c_str(),
+                    ct.tuples.size(), rc, re, rd);
         ++count;
     }
     EXPECT_GE(count, 10);

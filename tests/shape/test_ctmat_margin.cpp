@@ -10,10 +10,10 @@
 #include <random>
 #include <stdexcept>
 
-#include "matrvo/tuple.hpp"
 #include "matrvo/ctmat_builder.hpp"
 #include "matrvo/ctmat_measure.hpp"
 #include "matrvo/shape_file.hpp"
+#include "matrvo/tuple.hpp"
 
 namespace matrvo {
 namespace {

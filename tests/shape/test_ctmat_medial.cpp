@@ -23,7 +23,7 @@ TEST(CtmatTriangulation, InsideTrianglesTilePolygon) {
     for (const auto& [name, poly] : testshapes::hand_shapes()) {
         const std::vector<Vec2> ring = sampled(poly, 0.1);
         const CdtMesh mesh = triangulate_polygon(ring);
-        ASSERT_EQ(mesh.points.size(), ring.size()) << name;  // no Steiner points needed
+        ASSERT_EQ(mesh.points.size(), ring.size()) << name;    // no Steiner points needed
         EXPECT_EQ(mesh.tris.size(), ring.size() - 2) << name;  // triangulation of an n-gon
         double sum = 0.0;
         int boundary_edges = 0;
@@ -38,8 +38,9 @@ TEST(CtmatTriangulation, InsideTrianglesTilePolygon) {
                 if (n < 0) {
                     ++boundary_edges;
                 } else {
-                    EXPECT_NE(std::find(mesh.nbr[n].begin(), mesh.nbr[n].end(), static_cast<int>(t)),
-                              mesh.nbr[n].end());
+                    EXPECT_NE(
+                        std::find(mesh.nbr[n].begin(), mesh.nbr[n].end(), static_cast<int>(t)),
+                        mesh.nbr[n].end());
                 }
             }
         }
@@ -98,7 +99,8 @@ MedialGraph chain(const std::vector<Circle>& c, const std::vector<TriangleKind>&
 
 TEST(CtmatMedial, GammaFilterDropsTCircleWhenKindsDiffer) {
     // The T circle is the larger one, but the rule drops T whatever the sizes.
-    MedialGraph g = chain({{Vec2(0, 0), 1.0}, {Vec2(0.5, 0), 2.0}}, {TriangleKind::J, TriangleKind::T});
+    MedialGraph g =
+        chain({{Vec2(0, 0), 1.0}, {Vec2(0.5, 0), 2.0}}, {TriangleKind::J, TriangleKind::T});
     gamma_filter(g, 1.0);
     EXPECT_TRUE(g.alive[0]);
     EXPECT_FALSE(g.alive[1]);
@@ -124,7 +126,8 @@ TEST(CtmatMedial, GammaFilterDropsSmallerOfSameKindAndPassesNeighbours) {
 }
 
 TEST(CtmatMedial, GammaFilterKeepsPairsAtOrAbovePhi) {
-    MedialGraph g = chain({{Vec2(0, 0), 1.0}, {Vec2(3, 0), 1.0}}, {TriangleKind::T, TriangleKind::T});
+    MedialGraph g =
+        chain({{Vec2(0, 0), 1.0}, {Vec2(3, 0), 1.0}}, {TriangleKind::T, TriangleKind::T});
     gamma_filter(g, 1.0);  // Gamma = 4 / 2
     EXPECT_TRUE(g.alive[0] && g.alive[1]);
     gamma_filter(g, 2.5);  // a larger phi merges them

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "matrvo/ctmat_measure.hpp"
 #include "matrvo/polygon.hpp"
+#include "matrvo/shape_model.hpp"
 #include "matrvo/tuple.hpp"
 #include "matrvo/types.hpp"
-#include "matrvo/ctmat_measure.hpp"
-#include "matrvo/shape_model.hpp"
 
 namespace matrvo::testshapes {
 
@@ -34,24 +34,36 @@ inline Polygon rounded_rectangle(double w, double h, double rc, int seg) {
     return p;
 }
 
-inline Polygon sedan() { return rounded_rectangle(4.5, 1.8, 0.35, 4); }
-inline Polygon triangle() { return {{0, 0}, {2, 0}, {0.5, 1.2}}; }
-inline Polygon sliver() { return {{0, 0}, {3, 0.0}, {3, 0.05}, {0, 0.04}}; }
-inline Polygon l_shape() { return {{0, 0}, {2, 0}, {2, 0.6}, {0.6, 0.6}, {0.6, 1.8}, {0, 1.8}}; }
+inline Polygon sedan() {
+    return rounded_rectangle(4.5, 1.8, 0.35, 4);
+}
+inline Polygon triangle() {
+    return {{0, 0}, {2, 0}, {0.5, 1.2}};
+}
+inline Polygon sliver() {
+    return {{0, 0}, {3, 0.0}, {3, 0.05}, {0, 0.04}};
+}
+inline Polygon l_shape() {
+    return {{0, 0}, {2, 0}, {2, 0.6}, {0.6, 0.6}, {0.6, 1.8}, {0, 1.8}};
+}
 inline Polygon u_shape() {
     return {{0, 0}, {2, 0}, {2, 2}, {1.5, 2}, {1.5, 0.5}, {0.5, 0.5}, {0.5, 2}, {0, 2}};
 }
 inline Polygon plus_shape() {
     const double a = 0.3, b = 1.2;
-    return {{a, -a}, {b, -a}, {b, a}, {a, a},    {a, b},   {-a, b},
+    return {{a, -a}, {b, -a}, {b, a},   {a, a},   {a, b},   {-a, b},
             {-a, a}, {-b, a}, {-b, -a}, {-a, -a}, {-a, -b}, {a, -b}};
 }
 
 inline std::vector<std::pair<std::string, Polygon>> hand_shapes() {
-    return {{"rectangle", rectangle(2.0, 1.0)}, {"square", rectangle(1.0, 1.0)},
-            {"triangle", triangle()},           {"sliver", sliver()},
-            {"L", l_shape()},                   {"U", u_shape()},
-            {"plus", plus_shape()},             {"sedan", sedan()}};
+    return {{"rectangle", rectangle(2.0, 1.0)},
+            {"square", rectangle(1.0, 1.0)},
+            {"triangle", triangle()},
+            {"sliver", sliver()},
+            {"L", l_shape()},
+            {"U", u_shape()},
+            {"plus", plus_shape()},
+            {"sedan", sedan()}};
 }
 
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -63,9 +75,11 @@ inline Polygon random_convex(std::mt19937_64& rng, int n) {
     std::vector<double> ang(n);
     for (double& a : ang) a = uniform(rng, 0, 2 * std::numbers::pi);
     std::sort(ang.begin(), ang.end());
-    const double ax = uniform(rng, 0.5, 3.0), by = uniform(rng, 0.2, 1.5), rot = uniform(rng, 0, 3.2);
+    const double ax = uniform(rng, 0.5, 3.0), by = uniform(rng, 0.2, 1.5),
+                 rot = uniform(rng, 0, 3.2);
     Polygon p;
-    for (double a : ang) p.push_back(rotate(Vec2(ax * std::cos(a), by * std::sin(a)), std::cos(rot), std::sin(rot)));
+    for (double a : ang)
+        p.push_back(rotate(Vec2(ax * std::cos(a), by * std::sin(a)), std::cos(rot), std::sin(rot)));
     return convex_hull(p);
 }
 
@@ -119,6 +133,8 @@ inline bool contains_polygon(const Ctmat& ct, const Polygon& poly, double tol, i
     return true;
 }
 
-inline double shape_size(const Polygon& poly) { return diameter(poly); }
+inline double shape_size(const Polygon& poly) {
+    return diameter(poly);
+}
 
 }  // namespace matrvo::testshapes

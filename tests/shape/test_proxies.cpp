@@ -36,7 +36,8 @@ double brute_min_disc(const std::vector<Vec2>& p) {
             Circle c{0.5 * (p[i] + p[j]), 0.5 * (p[i] - p[j]).norm()};
             if (holds(c)) best = std::min(best, c.r);
             for (std::size_t k = j + 1; k < p.size(); ++k) {
-                if (auto cc = circumcircle(p[i], p[j], p[k]); cc && holds(*cc)) best = std::min(best, cc->r);
+                if (auto cc = circumcircle(p[i], p[j], p[k]); cc && holds(*cc))
+                    best = std::min(best, cc->r);
             }
         }
     }
@@ -46,7 +47,8 @@ double brute_min_disc(const std::vector<Vec2>& p) {
 TEST(Proxies, DiscContainsAndIsMinimal) {
     std::mt19937_64 rng(21);
     for (int n = 0; n < 100; ++n) {
-        const Polygon p = n % 2 ? testshapes::random_star(rng, 5 + n % 10) : testshapes::random_untangled(rng, 5 + n % 8);
+        const Polygon p = n % 2 ? testshapes::random_star(rng, 5 + n % 10)
+                                : testshapes::random_untangled(rng, 5 + n % 8);
         const Circle d = min_enclosing_disc(p);
         for (const Vec2& v : p) EXPECT_LE((v - d.c).norm(), d.r) << n;
         EXPECT_NEAR(d.r, brute_min_disc(p), 1e-9 * d.r) << n;
@@ -72,7 +74,8 @@ TEST(Proxies, KnownAnswers) {
 TEST(Proxies, EllipseContainsIsTightAndBeatsOtherEllipses) {
     std::mt19937_64 rng(22);
     for (int n = 0; n < 100; ++n) {
-        const Polygon p = n % 2 ? testshapes::random_convex(rng, 4 + n % 12) : testshapes::random_untangled(rng, 5 + n % 8);
+        const Polygon p = n % 2 ? testshapes::random_convex(rng, 4 + n % 12)
+                                : testshapes::random_untangled(rng, 5 + n % 8);
         const Ellipse e = min_enclosing_ellipse(p);
         ASSERT_GE(e.a, e.b);
         double worst = 0.0;
@@ -112,8 +115,8 @@ namespace {
 // clock, which made ERVO's trajectories change from run to run).
 TEST(Proxies, DiscAndEllipseDoNotDependOnWhatWasBuiltBefore) {
     std::vector<Polygon> outlines;
-    for (const auto& entry : std::filesystem::directory_iterator(
-             std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes"))
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes"))
         outlines.push_back(load_shape_file(entry.path()).vertices);
     for (const auto& [name, outline] : testshapes::hand_shapes()) outlines.push_back(outline);
     ASSERT_GT(outlines.size(), 10u);

@@ -107,7 +107,8 @@ TEST(ShapeFile, RejectsNonFiniteAndHugeNumbers) {
 
 TEST(ShapeFile, RejectsDuplicateConsecutivePoints) {
     expect_error(with_vertices({{0, 0}, {1, 0}, {1, 0}, {1, 1}}), "/vertices/2", "duplicate");
-    expect_error(with_vertices({{0, 0}, {1, 0}, {1, 1}, {0, 0}}), "/vertices/3", "repeats the first");
+    expect_error(with_vertices({{0, 0}, {1, 0}, {1, 1}, {0, 0}}), "/vertices/3",
+                 "repeats the first");
     expect_error(with_vertices({{0, 0}, {1, 0}, {1, 1e-8}, {1, 1}}), "/vertices/2", "duplicate");
 }
 
@@ -130,7 +131,8 @@ TEST(ShapeFile, RejectsSelfIntersectionNamingEdges) {
         EXPECT_NE(e.reason().find("edge 2 (vertex 2 to 3)"), std::string::npos) << e.what();
     }
     // A vertex touching another edge, and a spike folding back on itself.
-    expect_error(with_vertices({{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}), "/vertices/2", "not simple");
+    expect_error(with_vertices({{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}), "/vertices/2",
+                 "not simple");
     expect_error(with_vertices({{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}), "/vertices/4",
                  "vertex 4 repeats vertex 2");
     expect_error(with_vertices({{0, 0}, {3, 0}, {3, 1}, {4, 1}, {2, 1}, {0, 1}}), "/vertices/3",
@@ -210,7 +212,7 @@ TEST(ShapeFile, RandomOutlinesAcceptedIffSimple) {
 
 // File-level errors name the file.
 class ShapeFileOnDisk : public ::testing::Test {
-protected:
+  protected:
     fs::path dir = fs::path(MATRVO_TEST_TMP) / "shape_file";
     void SetUp() override { fs::create_directories(dir); }
     fs::path write(const std::string& name, const std::string& text) {
@@ -260,11 +262,11 @@ TEST(ShippedShapes, AllLoadWithRealisticDimensions) {
         bool convex;
     };
     const Expect expect[] = {
-        {"sedan", 4.5, 1.8, true},          {"suv", 4.8, 1.95, true},
-        {"bus", 12.0, 2.55, true},          {"truck_trailer", 16.5, 2.55, false},
-        {"bicycle", 1.8, 0.6, false},       {"motorcycle", 2.2, 0.8, false},
-        {"pedestrian", 0.3, 0.5, false},    {"wheelchair", 1.1, 0.7, false},
-        {"l_robot", 1.0, 0.8, false},       {"forklift", 3.4, 1.1, false},
+        {"sedan", 4.5, 1.8, true},           {"suv", 4.8, 1.95, true},
+        {"bus", 12.0, 2.55, true},           {"truck_trailer", 16.5, 2.55, false},
+        {"bicycle", 1.8, 0.6, false},        {"motorcycle", 2.2, 0.8, false},
+        {"pedestrian", 0.3, 0.5, false},     {"wheelchair", 1.1, 0.7, false},
+        {"l_robot", 1.0, 0.8, false},        {"forklift", 3.4, 1.1, false},
         {"car_open_doors", 4.5, 3.7, false}, {"delivery_robot", 0.7, 0.57, true},
         {"van", 5.3, 2.47, false},
     };
@@ -304,7 +306,8 @@ TEST(ShapeModel, CarriesOutlineAreaMassAndProxies) {
     EXPECT_FALSE(m.ctmat.tuples.empty());
     for (const Vec2& v : m.outline) {
         EXPECT_LE((v - m.disc.c).norm(), m.disc.r * (1 + 1e-9));
-        const Vec2 q = rotate(v - m.ellipse.c, std::cos(m.ellipse.angle), -std::sin(m.ellipse.angle));
+        const Vec2 q =
+            rotate(v - m.ellipse.c, std::cos(m.ellipse.angle), -std::sin(m.ellipse.angle));
         EXPECT_LE(std::pow(q.x() / m.ellipse.a, 2) + std::pow(q.y() / m.ellipse.b, 2), 1 + 1e-9);
     }
 }

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class ShapeLibraryTest : public ::testing::Test {
-protected:
+  protected:
     fs::path dir = fs::path(MATRVO_TEST_TMP) / "shape_library";
     void SetUp() override {
         fs::remove_all(dir);

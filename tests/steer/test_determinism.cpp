@@ -27,7 +27,8 @@ std::vector<AgentDef> ring_scene(int n) {
         const double ang = 2 * M_PI * i / n;
         AgentDef d;
         d.shape = test::shape(names[i % 6]);
-        d.position = Vec2(radius * std::cos(ang) + jitter(rng), radius * std::sin(ang) + jitter(rng));
+        d.position =
+            Vec2(radius * std::cos(ang) + jitter(rng), radius * std::sin(ang) + jitter(rng));
         d.goal = -d.position;
         d.heading = ang + M_PI;
         const HeadingPolicy policies[] = {HeadingPolicy::fixed, HeadingPolicy::velocity,
@@ -44,15 +45,16 @@ struct Result {
     std::vector<double> heading;
 };
 
-Result run(Method m, int threads, const std::vector<AgentDef>& defs,
-           const std::vector<int>& order, int steps) {
+Result run(Method m, int threads, const std::vector<AgentDef>& defs, const std::vector<int>& order,
+           int steps) {
     SimParams p;
     p.method = m;
     p.threads = threads;
     Simulation sim(p);
     sim.add_obstacle({Vec2(-2, -2), Vec2(2, -2), Vec2(2, 2), Vec2(0, 0.5), Vec2(-2, 2)});
     std::vector<AgentId> ids(defs.size());
-    for (int i : order) ids[static_cast<std::size_t>(i)] = sim.add_agent(defs[static_cast<std::size_t>(i)]);
+    for (int i : order)
+        ids[static_cast<std::size_t>(i)] = sim.add_agent(defs[static_cast<std::size_t>(i)]);
     for (int s = 0; s < steps; ++s) sim.step(0.1);
     Result r;
     for (const AgentId id : ids) {
@@ -95,8 +97,7 @@ TEST_P(Determinism, OneAndTwoThreadsAndAnyInsertionOrder) {
     expect_bit_identical(base, run(GetParam(), 1, defs, order, 120));
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, Determinism,
-                         ::testing::ValuesIn(all_methods()),
+INSTANTIATE_TEST_SUITE_P(AllMethods, Determinism, ::testing::ValuesIn(all_methods()),
                          [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace

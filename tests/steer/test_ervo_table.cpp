@@ -22,9 +22,11 @@ Ellipse to_world(const Ellipse& local, const Vec2& pos, double heading) {
 
 TEST(ErvoTable, EntriesContainExactSumForEveryAngleInTheirBin) {
     std::mt19937 rng(36);
-    std::uniform_real_distribution<double> ax(0.2, 3.0), frac(0.1, 1.0), off(-1, 1), ang(-7, 7), pos(-10, 10);
+    std::uniform_real_distribution<double> ax(0.2, 3.0), frac(0.1, 1.0), off(-1, 1), ang(-7, 7),
+        pos(-10, 10);
     for (int pair = 0; pair < 40; ++pair) {
-        Ellipse ea{Vec2(off(rng), off(rng)), ax(rng), 0, ang(rng)}, eb{Vec2(off(rng), off(rng)), ax(rng), 0, ang(rng)};
+        Ellipse ea{Vec2(off(rng), off(rng)), ax(rng), 0, ang(rng)},
+            eb{Vec2(off(rng), off(rng)), ax(rng), 0, ang(rng)};
         ea.b = ea.a * frac(rng);
         eb.b = eb.a * frac(rng);
         const ErvoTable table(ea, eb);

@@ -23,7 +23,9 @@ struct Capsule {
     WidthTable width{std::vector<Circle>{{Vec2(-1.5, 0), 0.4}, {Vec2(1.5, 0), 0.4}}};
 };
 
-FitPiece edge(const Vec2& p, const Vec2& q) { return {{p, 0.0}, {q, 0.0}, Vec2::Zero()}; }
+FitPiece edge(const Vec2& p, const Vec2& q) {
+    return {{p, 0.0}, {q, 0.0}, Vec2::Zero()};
+}
 
 // A wall across x = 3 with a door of the given width centred on y = 0.
 std::vector<FitPiece> wall_with_door(double door) {
@@ -55,7 +57,8 @@ TEST(ClearanceAhead, DoorHallwayAndBlockedLine) {
     // Facing the wall beside the door: the nearest gap is the door.
     EXPECT_NEAR(clearance_ahead(Vec2(0, 2), Vec2::UnitX(), -1, 5, door, buf).width, 1.3, 1e-12);
     // A corridor 2 m wide with a disc of radius 0.3 against its left wall 2 m ahead.
-    std::vector<FitPiece> hall{edge(Vec2(-20, 1), Vec2(20, 1)), edge(Vec2(-20, -1), Vec2(20, -1)),
+    std::vector<FitPiece> hall{edge(Vec2(-20, 1), Vec2(20, 1)),
+                               edge(Vec2(-20, -1), Vec2(20, -1)),
                                {{Vec2(2, 0.7), 0.3}, {Vec2(2, 0.7), 0.3}, Vec2(-1, 0), true}};
     const Clearance beside = clearance_ahead(Vec2::Zero(), Vec2::UnitX(), -1, 4, hall, buf);
     EXPECT_NEAR(beside.width, 1.4, 1e-12);
@@ -80,7 +83,7 @@ TEST(HeadingFit, TurnsBroadsideAgentToFitADoor) {
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
     a.width = &cap.width;
-    a.position = Vec2(1, 0);  // the turned tip reaches x = 2.9, 0.1 short of the wall
+    a.position = Vec2(1, 0);                // the turned tip reaches x = 2.9, 0.1 short of the wall
     a.heading = a.rest_heading = M_PI / 2;  // broadside to +x travel: width 3.8 > 1.3 > 0.8
     a.velocity = Vec2(1, 0);
     HeadingFitParams params;
@@ -138,9 +141,10 @@ TEST(HeadingFit, ReturnsToRestHeadingOnceItFits) {
 // turns to (nearly) its slimmest, and the sweep keeps it clear of the walls and the other.
 TEST(HeadingFit, AgentsMeetingInACorridorTurnToTheirSlimmest) {
     const Capsule cap;
-    std::vector<FitPiece> pieces{edge(Vec2(-30, 2.5), Vec2(30, 2.5)),
-                                 edge(Vec2(-30, -2.5), Vec2(30, -2.5)),
-                                 {{Vec2(3.8, -1.5), 0.4}, {Vec2(3.8, 1.5), 0.4}, Vec2(-1, 0), true}};
+    std::vector<FitPiece> pieces{
+        edge(Vec2(-30, 2.5), Vec2(30, 2.5)),
+        edge(Vec2(-30, -2.5), Vec2(30, -2.5)),
+        {{Vec2(3.8, -1.5), 0.4}, {Vec2(3.8, 1.5), 0.4}, Vec2(-1, 0), true}};
     FitAgent a;
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
@@ -169,8 +173,8 @@ TEST(HeadingFit, TurnTowardANeighbourIsReducedOrRefusedAndStaysClear) {
     std::vector<FitPiece> pieces = wall_with_door(1.3);
     for (double sx : {-1.0, 1.0})
         for (double sy : {-1.0, 1.0})
-            pieces.push_back({{Vec2(1.0 * sx, 1.0 * sy), 0.3}, {Vec2(1.0 * sx, 1.0 * sy), 0.3},
-                              Vec2::Zero()});
+            pieces.push_back(
+                {{Vec2(1.0 * sx, 1.0 * sy), 0.3}, {Vec2(1.0 * sx, 1.0 * sy), 0.3}, Vec2::Zero()});
     FitAgent a;
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
@@ -224,8 +228,12 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
             const Vec2 q = p + Vec2(u(rng), u(rng)) * 2;
             // Every other trial the pieces may turn (about a nearby pivot) by up to 0.3 rad.
             const double turn = trial % 2 ? 0.3 * std::abs(u(rng)) : 0.0;
-            pieces.push_back({{p, ur(rng) * (k % 2)}, {q, ur(rng) * (k % 2)}, Vec2(u(rng), u(rng)),
-                              true, p + Vec2(u(rng), u(rng)), turn});
+            pieces.push_back({{p, ur(rng) * (k % 2)},
+                              {q, ur(rng) * (k % 2)},
+                              Vec2(u(rng), u(rng)),
+                              true,
+                              p + Vec2(u(rng), u(rng)),
+                              turn});
         }
         const bool ok = turn_is_clear(c0, c1, pos, h0, h0 + dh, v, dt, pieces, 0.0);
         // Dense sampling of the simultaneous turn and motion.
@@ -242,8 +250,8 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
                     for (int j = -2; j <= 2; ++j) {
                         const double th = p.turn * j / 2;
                         auto turned = [&](const Circle& c) {
-                            return Circle{p.pivot + rotate(c.c - p.pivot, std::cos(th),
-                                                           std::sin(th)) +
+                            return Circle{p.pivot +
+                                              rotate(c.c - p.pivot, std::cos(th), std::sin(th)) +
                                               p.velocity * dt * t,
                                           c.r};
                         };
@@ -269,8 +277,8 @@ TEST(TurnIsClear, ConservativeAndNotOverlyPessimistic) {
         for (const FitPiece& p : pieces) {
             // A turning piece moves by up to 1.3 x (pivot distance) x turn (with the sweep's
             // growth), counted as drift.
-            const double swing = 1.3 * std::max((p.c0.c - p.pivot).norm(),
-                                                (p.c1.c - p.pivot).norm()) * p.turn;
+            const double swing =
+                1.3 * std::max((p.c0.c - p.pivot).norm(), (p.c1.c - p.pivot).norm()) * p.turn;
             drift = std::max(drift, (v - p.velocity).norm() * dt + swing);
         }
         if (start > rho * std::abs(dh) + drift + 1e-9) {
@@ -336,12 +344,13 @@ int hallway(HeadingPolicy policy, Method method, double& min_separation, bool& p
         sim.step(0.1);
         const auto ta = tuples(a), tb = tuples(b);
         for (const auto& x : ta)
-            for (const auto& y : tb) min_separation = std::min(min_separation, hull_separation(x, y));
+            for (const auto& y : tb)
+                min_separation = std::min(min_separation, hull_separation(x, y));
         for (const auto* t : {&ta, &tb})
             for (const auto& x : *t)
                 for (const FitPiece& w : walls)
-                    min_separation = std::min(
-                        min_separation, hull_separation(x, std::vector<Circle>{w.c0, w.c1}));
+                    min_separation = std::min(min_separation,
+                                              hull_separation(x, std::vector<Circle>{w.c0, w.c1}));
         if (sim.reached_goal(a) && sim.reached_goal(b)) break;
     }
     passed = sim.position(a).x() > sim.position(b).x();

@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "steer/liveness.hpp"
 #include "matrvo/simulation.hpp"
+#include "steer/liveness.hpp"
 #include "test_simulation_util.hpp"
 
 namespace matrvo {

@@ -13,7 +13,9 @@
 namespace matrvo {
 namespace {
 
-double pen(const HalfPlane& l, const Vec2& v) { return cross(l.direction, l.point - v); }
+double pen(const HalfPlane& l, const Vec2& v) {
+    return cross(l.direction, l.point - v);
+}
 
 bool feasible(const std::vector<HalfPlane>& ls, double r, const Vec2& v, double tol) {
     if (v.norm() > r + tol) return false;
@@ -49,7 +51,8 @@ std::optional<Vec2> brute_lp2(const std::vector<HalfPlane>& ls, double r, const 
     }
     std::optional<Vec2> best;
     for (const Vec2& c : cand)
-        if (feasible(ls, r, c, tol) && (!best || (c - pref).norm() < (*best - pref).norm())) best = c;
+        if (feasible(ls, r, c, tol) && (!best || (c - pref).norm() < (*best - pref).norm()))
+            best = c;
     return best;
 }
 
@@ -127,9 +130,12 @@ TEST(Lp2d, MatchesBruteForceOptimum) {
             if (trial % 3 != 0 && pen(l, q) > 0) l.direction = -l.direction;
             ls.push_back(l);
         }
-        if (trial % 11 == 0 && n >= 2) ls[1] = {ls[0].point + 0.3 * ls[0].direction, ls[0].direction};  // coincident
-        if (trial % 13 == 0 && n >= 2) ls[1] = {ls[0].point - 0.5 * perp(ls[0].direction), -ls[0].direction};  // antiparallel
-        if (trial % 17 == 0 && n >= 2) ls[1] = {ls[0].point + 0.4 * perp(ls[0].direction), ls[0].direction};  // parallel
+        if (trial % 11 == 0 && n >= 2)
+            ls[1] = {ls[0].point + 0.3 * ls[0].direction, ls[0].direction};  // coincident
+        if (trial % 13 == 0 && n >= 2)
+            ls[1] = {ls[0].point - 0.5 * perp(ls[0].direction), -ls[0].direction};  // antiparallel
+        if (trial % 17 == 0 && n >= 2)
+            ls[1] = {ls[0].point + 0.4 * perp(ls[0].direction), ls[0].direction};  // parallel
         const Vec2 pref(u(rng), u(rng));  // often outside the disc
         Vec2 res;
         const size_t fail = linear_program2(ls, r, pref, false, res);

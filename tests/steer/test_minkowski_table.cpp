@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "geometry/swept_tuple.hpp"
-#include "shape/ctmat_margin.hpp"
 #include "matrvo/shape_file.hpp"
 #include "matrvo/simulation.hpp"
+#include "shape/ctmat_margin.hpp"
 #include "steer/velocity_obstacle.hpp"
 #include "test_simulation_util.hpp"
 
@@ -141,7 +141,8 @@ TEST(MinkowskiTable, WrongBinDoesNotContainTheSum) {
     EXPECT_FALSE(all_inside);
     const auto right = table.entry_circles(0, 0, bin);
     for (const Circle& c : exact)
-        EXPECT_TRUE(hull_contains_circle(std::vector<Circle>(right.begin(), right.end()), c, 1e-11));
+        EXPECT_TRUE(
+            hull_contains_circle(std::vector<Circle>(right.begin(), right.end()), c, 1e-11));
 }
 
 TEST(MinkowskiTable, BinsSharingAndMemory) {
@@ -299,7 +300,9 @@ PrePair random_pre_pair(std::mt19937& rng, int trial) {
     return p;
 }
 
-Vec2 line_normal(const HalfPlane& l) { return perp(l.direction); }  // into the permitted side
+Vec2 line_normal(const HalfPlane& l) {
+    return perp(l.direction);
+}  // into the permitted side
 
 // ORCA's guarantee (and Theorem 2) needs both agents of a pair to build their lines from the same
 // velocity obstacle: A's line for tuple pair (i, j) and B's for (j, i) have opposite normals and
@@ -381,8 +384,8 @@ TEST(MatrvoPre, LinesSupportAnObstacleContainingTheExactOne) {
                              table.kind(sb, static_cast<int>(j)), pp.b.heading, rel, h);
                 if (origin_depth(h.circles()) > -1e-9) continue;  // the collision case
                 const HalfPlane& l = lines[i * cb.tuples.size() + j];
-                const auto exact = exact_sum(ca, ca.tuples[i], pp.a.heading, cb, cb.tuples[j],
-                                             pp.b.heading, rel);
+                const auto exact =
+                    exact_sum(ca, ca.tuples[i], pp.a.heading, cb, cb.tuples[j], pp.b.heading, rel);
                 // Permitted: (x - q) . n >= 0 in relative velocities, q = v_rel + u with A's
                 // share 0.5 of u. The exact VO^tau = union of s M for s >= 1 / tau lies on the
                 // other side iff h_M(n) <= 0 and h_M(n) / tau <= q . n.
@@ -425,7 +428,7 @@ TEST(MatrvoPre, WhereTheEntryContainsTheOriginTheLineIsExact) {
         b.velocity = Vec2(uv(rng), uv(rng));
         SimParams p;
         p.neighbour_dist = 30.0;
-        p.tau = 10.0;  // long enough that no tuple pair is skipped
+        p.tau = 10.0;                        // long enough that no tuple pair is skipped
         std::vector<HalfPlane> lines[2][2];  // [method][agent]
         for (int m = 0; m < 2; ++m) {
             p.method = m ? Method::matrvo_pre : Method::matrvo;
@@ -461,8 +464,8 @@ TEST(MatrvoPre, WhereTheEntryContainsTheOriginTheLineIsExact) {
                     t->lookup(t->kind(sb, static_cast<int>(j)), b.heading,
                               t->kind(0, static_cast<int>(i)), a.heading, -b.position, h);
                 if (origin_depth(h.circles()) < 1e-9) continue;
-                const auto exact = exact_sum(ca, ca.tuples[i], a.heading, cb, cb.tuples[j],
-                                             b.heading, b.position);
+                const auto exact =
+                    exact_sum(ca, ca.tuples[i], a.heading, cb, cb.tuples[j], b.heading, b.position);
                 (origin_depth(exact) > 0.0 ? both : entry_only) += 1;
                 for (int k = 0; k < 2; ++k) {
                     const std::size_t at = k == 0 ? i * nb + j : j * na + i;

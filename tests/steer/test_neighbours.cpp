@@ -20,7 +20,8 @@ Scene random_scene(std::mt19937& rng, std::size_t n, double extent, double r_max
     std::normal_distribution<double> g(extent / 2, extent / 20);
     Scene s;
     for (std::size_t i = 0; i < n; ++i) {
-        s.centres.emplace_back(cluster && i % 2 ? g(rng) : u(rng), cluster && i % 2 ? g(rng) : u(rng));
+        s.centres.emplace_back(cluster && i % 2 ? g(rng) : u(rng),
+                               cluster && i % 2 ? g(rng) : u(rng));
         s.radii.push_back(ur(rng));
     }
     return s;
@@ -84,7 +85,7 @@ TEST(NeighbourGrid, GapUsesBoundingDiscExtent) {
     ASSERT_EQ(n, 2u);
     EXPECT_EQ(out[0].index, 1u);  // gap 3.5
     EXPECT_NEAR(out[0].gap, 3.5, 1e-12);
-    EXPECT_EQ(out[1].index, 2u);  // gap 3.8
+    EXPECT_EQ(out[1].index, 2u);             // gap 3.8
     EXPECT_EQ(grid.query(0, 3.5, out), 0u);  // strict: gap < range
 }
 

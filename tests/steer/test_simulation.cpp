@@ -271,8 +271,7 @@ TEST_P(ObstacleAvoidance, ExactOutlineNeverEntersConvexOrNonConvexObstacles) {
     EXPECT_TRUE(sim.reached_goal(ids[2])) << "lane y = 2.2";
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance,
-                         ::testing::ValuesIn(all_methods()),
+INSTANTIATE_TEST_SUITE_P(AllMethods, ObstacleAvoidance, ::testing::ValuesIn(all_methods()),
                          [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace

@@ -16,9 +16,12 @@ enum class Encounter { head_on, crossing, overtaking };
 
 const char* encounter_name(Encounter e) {
     switch (e) {
-        case Encounter::head_on: return "head_on";
-        case Encounter::crossing: return "crossing";
-        case Encounter::overtaking: return "overtaking";
+        case Encounter::head_on:
+            return "head_on";
+        case Encounter::crossing:
+            return "crossing";
+        case Encounter::overtaking:
+            return "overtaking";
     }
     return "?";
 }
@@ -62,7 +65,8 @@ TEST_P(TwoAgents, ReachGoalsWithoutExactOverlap) {
             b.goal = Vec2(0, s);
             break;
         case Encounter::overtaking:
-            // a starts behind b, lanes 1.5 m apart (vehicles wider than that overlap laterally), three times as fast.
+            // a starts behind b, lanes 1.5 m apart (vehicles wider than that overlap laterally),
+            // three times as fast.
             a.position = Vec2(-s, 0);
             a.goal = Vec2(s + 3 * extent + 10, 0);
             a.pref_speed = 1.8;
@@ -89,22 +93,25 @@ TEST_P(TwoAgents, ReachGoalsWithoutExactOverlap) {
 }
 
 const std::pair<const char*, const char*> kPairs[] = {
-    {"sedan", "sedan"},     {"bus", "bicycle"},       {"pedestrian", "bus"},
-    {"l_robot", "forklift"}, {"car_open_doors", "pedestrian"},
+    {"sedan", "sedan"},
+    {"bus", "bicycle"},
+    {"pedestrian", "bus"},
+    {"l_robot", "forklift"},
+    {"car_open_doors", "pedestrian"},
 };
 
-INSTANTIATE_TEST_SUITE_P(
-    AllMethods, TwoAgents,
-    ::testing::Combine(::testing::ValuesIn(all_methods()),
-                       ::testing::ValuesIn(kPairs),
-                       ::testing::Values(Encounter::head_on, Encounter::crossing,
-                                         Encounter::overtaking)),
-    [](const ::testing::TestParamInfo<PairParam>& info) {
-        const Method m = std::get<0>(info.param);
-        const auto names = std::get<1>(info.param);
-        return test::test_name(method_name(m)) + "_" + names.first + "_" + names.second + "_" +
-               encounter_name(std::get<2>(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(AllMethods, TwoAgents,
+                         ::testing::Combine(::testing::ValuesIn(all_methods()),
+                                            ::testing::ValuesIn(kPairs),
+                                            ::testing::Values(Encounter::head_on,
+                                                              Encounter::crossing,
+                                                              Encounter::overtaking)),
+                         [](const ::testing::TestParamInfo<PairParam>& info) {
+                             const Method m = std::get<0>(info.param);
+                             const auto names = std::get<1>(info.param);
+                             return test::test_name(method_name(m)) + "_" + names.first + "_" +
+                                    names.second + "_" + encounter_name(std::get<2>(info.param));
+                         });
 
 }  // namespace
 }  // namespace matrvo

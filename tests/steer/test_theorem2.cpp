@@ -24,8 +24,10 @@ double ternary_min(F f, int it = 36) {
     double lo = 0.0, hi = 1.0;
     for (int i = 0; i < it; ++i) {
         const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (f(m1) < f(m2)) hi = m2;
-        else lo = m1;
+        if (f(m1) < f(m2))
+            hi = m2;
+        else
+            lo = m1;
     }
     return std::min({f(0.5 * (lo + hi)), f(0.0), f(1.0)});
 }
@@ -42,7 +44,8 @@ double min_gap(const Tuple& a, const Vec2& va, const Tuple& b, const Vec2& vb, d
         const double t = w2 > 0 ? std::clamp(-d.dot(w) / w2, 0.0, tau) : 0.0;
         return (d + t * w).norm() - r;
     };
-    return ternary_min([&](double s) { return ternary_min([&](double s2) { return gap(s, s2); }); });
+    return ternary_min(
+        [&](double s) { return ternary_min([&](double s2) { return gap(s, s2); }); });
 }
 
 // An agent: a chain of 2-4 circles along x (local frame), 1-3 tuples, placed at a pose.
@@ -78,23 +81,27 @@ TEST(Theorem2, FeasibleVelocitiesNeverCollideWithinHorizon) {
     for (int trial = 0; trial < 1500; ++trial) {
         const double bearing = ang(rng);
         const auto a = random_agent(rng, Vec2::Zero(), ang(rng));
-        const auto b = random_agent(rng, dist(rng) * Vec2(std::cos(bearing), std::sin(bearing)), ang(rng));
+        const auto b =
+            random_agent(rng, dist(rng) * Vec2(std::cos(bearing), std::sin(bearing)), ang(rng));
         bool apart = true;
         for (const auto& ta : a)
-            for (const auto& tb : b) apart = apart && min_gap(ta, Vec2::Zero(), tb, Vec2::Zero(), 0.0) > 0.02;
+            for (const auto& tb : b)
+                apart = apart && min_gap(ta, Vec2::Zero(), tb, Vec2::Zero(), 0.0) > 0.02;
         if (!apart) continue;
         // Preferred velocities aimed roughly at each other make collisions likely.
-        const Vec2 pa = max_speed * (b[0].c0.c - a[0].c0.c).normalized() + random_velocity(rng, 0.8);
-        const Vec2 pb = max_speed * (a[0].c0.c - b[0].c0.c).normalized() + random_velocity(rng, 0.8);
+        const Vec2 pa =
+            max_speed * (b[0].c0.c - a[0].c0.c).normalized() + random_velocity(rng, 0.8);
+        const Vec2 pb =
+            max_speed * (a[0].c0.c - b[0].c0.c).normalized() + random_velocity(rng, 0.8);
         const Vec2 va = random_velocity(rng, max_speed), vb = random_velocity(rng, max_speed);
         const double wa = w(rng), wb = w(rng);
         std::vector<HalfPlane> la, lb;
         for (const auto& ta : a)
             for (const auto& tb : b) {
-                la.push_back(tuple_pair_half_plane(ta.c0, ta.c1, tb.c0, tb.c1,
-                                                   {va, vb, tau, dt, responsibility_share(wa, wb)}));
-                lb.push_back(tuple_pair_half_plane(tb.c0, tb.c1, ta.c0, ta.c1,
-                                                   {vb, va, tau, dt, responsibility_share(wb, wa)}));
+                la.push_back(tuple_pair_half_plane(
+                    ta.c0, ta.c1, tb.c0, tb.c1, {va, vb, tau, dt, responsibility_share(wa, wb)}));
+                lb.push_back(tuple_pair_half_plane(
+                    tb.c0, tb.c1, ta.c0, ta.c1, {vb, va, tau, dt, responsibility_share(wb, wa)}));
             }
         const Vec2 na = solve_velocity(la, 0, max_speed, pa, scratch);
         const bool fa = scratch.feasible;
@@ -103,7 +110,8 @@ TEST(Theorem2, FeasibleVelocitiesNeverCollideWithinHorizon) {
         bool collides_unconstrained = false;
         for (const auto& ta : a)
             for (const auto& tb : b)
-                collides_unconstrained = collides_unconstrained || min_gap(ta, pa, tb, pb, tau) < 0.0;
+                collides_unconstrained =
+                    collides_unconstrained || min_gap(ta, pa, tb, pb, tau) < 0.0;
         unconstrained_collisions += collides_unconstrained;
         if (!fa || !fb) continue;
         ++feasible;
@@ -134,22 +142,27 @@ TEST(Theorem2, ObstacleSegmentsAreNeverCrossedWhenFeasible) {
         }
         bool apart = true;
         for (const auto& ta : a)
-            for (const auto& s : segs) apart = apart && min_gap(ta, Vec2::Zero(), s, Vec2::Zero(), 0.0) > 0.02;
+            for (const auto& s : segs)
+                apart = apart && min_gap(ta, Vec2::Zero(), s, Vec2::Zero(), 0.0) > 0.02;
         if (!apart) continue;
-        const Vec2 va = random_velocity(rng, max_speed), pref = random_velocity(rng, max_speed * 1.2);
+        const Vec2 va = random_velocity(rng, max_speed),
+                   pref = random_velocity(rng, max_speed * 1.2);
         std::vector<HalfPlane> lines;
         for (const auto& ta : a)
             for (const auto& s : segs)
-                lines.push_back(obstacle_segment_half_plane(ta.c0, ta.c1, s.c0.c, s.c1.c, va, tau_obst, dt));
+                lines.push_back(
+                    obstacle_segment_half_plane(ta.c0, ta.c1, s.c0.c, s.c1.c, va, tau_obst, dt));
         const Vec2 v = solve_velocity(lines, lines.size(), max_speed, pref, scratch);
         bool hit = false;
         for (const auto& ta : a)
-            for (const auto& s : segs) hit = hit || min_gap(ta, pref, s, Vec2::Zero(), tau_obst) < 0.0;
+            for (const auto& s : segs)
+                hit = hit || min_gap(ta, pref, s, Vec2::Zero(), tau_obst) < 0.0;
         unconstrained_hits += hit;
         if (!scratch.feasible) continue;
         ++feasible;
         for (const auto& ta : a)
-            for (const auto& s : segs) ASSERT_GE(min_gap(ta, v, s, Vec2::Zero(), tau_obst), -1e-6) << trial;
+            for (const auto& s : segs)
+                ASSERT_GE(min_gap(ta, v, s, Vec2::Zero(), tau_obst), -1e-6) << trial;
     }
     EXPECT_GT(feasible, 200);
     EXPECT_GT(unconstrained_hits, 50);

@@ -19,8 +19,10 @@ template <typename F>
 double ternary_min(F f, double lo, double hi, int it = 100) {
     for (int i = 0; i < it; ++i) {
         const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (f(m1) < f(m2)) hi = m2;
-        else lo = m1;
+        if (f(m1) < f(m2))
+            hi = m2;
+        else
+            lo = m1;
     }
     return f(0.5 * (lo + hi));
 }
@@ -64,7 +66,8 @@ double brute_vo_signed_distance(const CircleHullView& m, const Vec2& v, double t
         const double x = g(step * i);
         if (x > best) best = x, best_a = step * i;
     }
-    return std::max(best, -ternary_min([&](double a) { return -g(a); }, best_a - step, best_a + step));
+    return std::max(best,
+                    -ternary_min([&](double a) { return -g(a); }, best_a - step, best_a + step));
 }
 
 Circle random_circle(std::mt19937& rng, double spread) {
@@ -112,7 +115,8 @@ TEST(VelocityObstacle, NearestPointMatchesBruteForce) {
         }
         // Inside: the support-function route; outside: the convex search over the scale.
         const double brute = r.inside ? -sd : brute_outside_distance(c.m.view(), c.v, tau);
-        ASSERT_NEAR(r.u.norm(), brute, 1e-6 * (1.0 + brute)) << trial << (r.inside ? " inside" : " outside");
+        ASSERT_NEAR(r.u.norm(), brute, 1e-6 * (1.0 + brute))
+            << trial << (r.inside ? " inside" : " outside");
         // The nearest point is on the boundary with the VO on the inner side of the normal.
         const Vec2 q = c.v + r.u;
         const double eps = 1e-5;
@@ -137,8 +141,8 @@ TEST(VelocityObstacle, WorldTupleHullPathMatchesGeneralPath) {
         if (trial % 9 == 0) la[1] = la[0];
         if (trial % 13 == 0) lb[1] = lb[0];
         const double ha = ang(rng), hb = ang(rng);
-        const Vec2 pa(off(rng), off(rng)), pb = trial % 4 == 0 ? pa + Vec2(off(rng), off(rng)) / 8.0
-                                                                : Vec2(off(rng), off(rng));
+        const Vec2 pa(off(rng), off(rng)),
+            pb = trial % 4 == 0 ? pa + Vec2(off(rng), off(rng)) / 8.0 : Vec2(off(rng), off(rng));
         TupleHull a, b;
         tuple_hull(la[0], la[1], a);
         tuple_hull(lb[0], lb[1], b);
@@ -230,15 +234,15 @@ TEST(VelocityObstacle, KnownDiscAndObstacleAnswers) {
     // Head-on discs: M/tau is the disc (2, 0) r 0.4 and v = (2, 0) is its centre: |u| = 0.4.
     const VoQuery q{Vec2(1, 0), Vec2(-1, 0), 5.0, 0.1, 0.5};
     const VoNearest r = vo_nearest(
-        CircleHullView{std::array<Circle, 1>{Circle{Vec2(10, 0), 2.0}}.data(), nullptr, 1}, Vec2(2, 0),
-        5.0, 0.1);
+        CircleHullView{std::array<Circle, 1>{Circle{Vec2(10, 0), 2.0}}.data(), nullptr, 1},
+        Vec2(2, 0), 5.0, 0.1);
     EXPECT_TRUE(r.inside);
     EXPECT_NEAR(r.u.norm(), 0.4, 1e-12);
     const HalfPlane h = disc_pair_half_plane({Vec2(0, 0), 1.0}, {Vec2(10, 0), 1.0}, q);
     EXPECT_LT(cross(h.direction, q.v_a - h.point), 0.0);  // the current velocity is forbidden
     // A unit disc moving at 2 m/s toward a wall at x = 3 (horizon 2 s): permitted v.x <= 1.
-    const HalfPlane w = obstacle_segment_half_plane({Vec2(0, 0), 1.0}, {Vec2(0, 0), 1.0},
-                                                    Vec2(3, -50), Vec2(3, 50), Vec2(2, 0), 2.0, 0.1);
+    const HalfPlane w = obstacle_segment_half_plane(
+        {Vec2(0, 0), 1.0}, {Vec2(0, 0), 1.0}, Vec2(3, -50), Vec2(3, 50), Vec2(2, 0), 2.0, 0.1);
     EXPECT_NEAR(w.point.x(), 1.0, 1e-9);
     EXPECT_GE(cross(w.direction, Vec2(0.99, 0.5) - w.point), 0.0);
     EXPECT_LT(cross(w.direction, Vec2(1.01, 0.5) - w.point), 0.0);
@@ -291,7 +295,8 @@ TEST(VelocityObstacle, DiscPairsMatchOrcaClosedForm) {
         if (r.inside && !r.overlapping) {
             // ORCA's point is on the VO boundary but not always the nearest one from inside.
             ++inside;
-            ASSERT_LE(2.0 * (mine.point - va).norm(), 2.0 * (orca.point - va).norm() + 1e-9) << trial;
+            ASSERT_LE(2.0 * (mine.point - va).norm(), 2.0 * (orca.point - va).norm() + 1e-9)
+                << trial;
             continue;
         }
         ++same;
@@ -318,7 +323,9 @@ TEST(VelocityObstacle, NearlyTouchingShapesGiveFiniteConstraints) {
         const Vec2 dir(std::cos(t), std::sin(t));
         int k = 0;
         for (int i = 1; i < m0.size(); ++i)
-            if (m0.circle(i).c.dot(-dir) + m0.circle(i).r > m0.circle(k).c.dot(-dir) + m0.circle(k).r) k = i;
+            if (m0.circle(i).c.dot(-dir) + m0.circle(i).r >
+                m0.circle(k).c.dot(-dir) + m0.circle(k).r)
+                k = i;
         const Vec2 q = m0.circle(k).c - m0.circle(k).r * dir;
         const Vec2 shift = g(rng) * dir - q;
         b0.c += shift;

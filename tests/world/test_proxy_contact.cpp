@@ -26,10 +26,11 @@ TEST(ProxyContact, CircleHullMinSupportMatchesBruteForce) {
     std::uniform_real_distribution<double> pos(-3, 3), rad(0.0, 1.5);
     for (int trial = 0; trial < 40; ++trial) {
         std::vector<Circle> cs;
-        for (int k = 0; k < 1 + trial % 8; ++k) cs.push_back(Circle{Vec2(pos(rng), pos(rng)), rad(rng)});
+        for (int k = 0; k < 1 + trial % 8; ++k)
+            cs.push_back(Circle{Vec2(pos(rng), pos(rng)), rad(rng)});
         const double exact = circle_hull_min_support(cs);
         const double brute = brute_min_support(cs);
-        EXPECT_LE(exact, brute + 1e-12);   // the brute force only samples: it is an upper bound
+        EXPECT_LE(exact, brute + 1e-12);  // the brute force only samples: it is an upper bound
         // The brute force's grid misses kinks by up to slope x half a step (about 1e-4 here); the
         // exact value is itself an evaluation of the support function, so it cannot be too low.
         EXPECT_NEAR(exact, brute, 1e-4);
@@ -77,8 +78,15 @@ bool brute_ellipses_overlap(const Ellipse& a, const Ellipse& b) {
     return false;
 }
 
-Ellipse scaled(Ellipse e, double s) { e.a *= s; e.b *= s; return e; }
-Ellipse moved(Ellipse e, const Vec2& d) { e.c += d; return e; }
+Ellipse scaled(Ellipse e, double s) {
+    e.a *= s;
+    e.b *= s;
+    return e;
+}
+Ellipse moved(Ellipse e, const Vec2& d) {
+    e.c += d;
+    return e;
+}
 
 TEST(ProxyContact, EllipseSweepBracketedByBruteForce) {
     std::mt19937_64 rng(23);
@@ -104,9 +112,16 @@ TEST(ProxyContact, EllipseSweepBracketedByBruteForce) {
                                                 moved(scaled(b, 0.97), t * vb));
         }
         const bool got = ellipses_collide_within(a, va, b, vb, tau);
-        if (shrunk) { EXPECT_TRUE(got) << trial; ++yes; }
-        if (!grown) { EXPECT_FALSE(got) << trial; ++no; }
-        EXPECT_EQ(ellipses_overlap(a, b), ellipses_collide_within(a, Vec2::Zero(), b, Vec2::Zero(), tau));
+        if (shrunk) {
+            EXPECT_TRUE(got) << trial;
+            ++yes;
+        }
+        if (!grown) {
+            EXPECT_FALSE(got) << trial;
+            ++no;
+        }
+        EXPECT_EQ(ellipses_overlap(a, b),
+                  ellipses_collide_within(a, Vec2::Zero(), b, Vec2::Zero(), tau));
     }
     EXPECT_GT(yes, 10);
     EXPECT_GT(no, 10);
@@ -118,7 +133,8 @@ TEST(ProxyContact, CircularEllipseEqualsDisc) {
     for (double vx = 0.0; vx < 2.0; vx += 0.05) {
         const Vec2 va(vx, 0);
         EXPECT_EQ(ellipses_collide_within(a, va, b, Vec2::Zero(), 3.0),
-                  discs_collide_within(ca, va, cb, Vec2::Zero(), 3.0)) << vx;
+                  discs_collide_within(ca, va, cb, Vec2::Zero(), 3.0))
+            << vx;
     }
 }
 

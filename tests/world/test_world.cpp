@@ -9,10 +9,10 @@
 #include <fstream>
 
 #include "geometry/input_error.hpp"
-#include "matrvo/scenario.hpp"
 #include "matrvo/audit.hpp"
-#include "world/trajectory_recorder.hpp"
+#include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
+#include "world/trajectory_recorder.hpp"
 
 namespace matrvo {
 namespace {

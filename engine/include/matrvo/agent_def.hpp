@@ -5,8 +5,8 @@
 #include <memory>
 #include <optional>
 
-#include "matrvo/types.hpp"
 #include "matrvo/shape_model.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 
@@ -28,7 +28,7 @@ struct AgentParams {
     double goal_radius = 0.5;     // reached when the origin is this close to the goal
     double max_turn_rate = 1.0;   // rad/s, for HeadingPolicy::velocity and fit
     HeadingPolicy heading_policy = HeadingPolicy::fixed;
-    double brake_decel = 1.0;     // m/s^2, slows the preferred speed near the goal
+    double brake_decel = 1.0;  // m/s^2, slows the preferred speed near the goal
     bool operator==(const AgentParams&) const = default;
 };
 

@@ -28,17 +28,18 @@ struct AuditCounts {
     std::size_t overlaps = 0;         // pair-ticks where the representation overlaps now
     std::size_t overlap_false_positives = 0;  // overlaps now, exact outlines do not
     double fp_ratio() const {
-        return predicted ? static_cast<double>(false_positives) / static_cast<double>(predicted) : 0.0;
+        return predicted ? static_cast<double>(false_positives) / static_cast<double>(predicted)
+                         : 0.0;
     }
 };
 
 // Per-tick observer: call observe(world) before each world.step().
 class Auditor {
-public:
+  public:
     void observe(const World& world);
     const AuditCounts& counts(Representation r) const { return counts_[static_cast<int>(r)]; }
 
-private:
+  private:
     struct Placed {
         std::vector<Circle> circles;
         Circle disc;

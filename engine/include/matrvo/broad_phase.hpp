@@ -10,12 +10,12 @@
 namespace matrvo {
 
 class BroadPhase {
-public:
+  public:
     // centres[i], radii[i]: bounding disc of item i. `out` is cleared and filled, sorted by (i, j).
     void pairs(const std::vector<Vec2>& centres, const std::vector<double>& radii, double margin,
                std::vector<std::pair<int, int>>& out);
 
-private:
+  private:
     std::vector<int> order_;  // reused between calls
 };
 

@@ -3,8 +3,8 @@
 // ratio CTMAT / polygon) and the exact boundary-containment check of Theorem 1.
 #include <vector>
 
-#include "matrvo/tuple.hpp"
 #include "matrvo/shape_model.hpp"
+#include "matrvo/tuple.hpp"
 
 namespace matrvo {
 

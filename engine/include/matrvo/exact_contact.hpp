@@ -47,7 +47,7 @@ bool outlines_overlap(std::span<const Polygon> a, std::span<const Polygon> b);
 double outlines_time_of_impact(std::span<const Polygon> a, std::span<const Polygon> b,
                                const Vec2& d);
 // "At these velocities, do a and b collide within tau?"
-bool outlines_collide_within(std::span<const Polygon> a, const Vec2& va,
-                             std::span<const Polygon> b, const Vec2& vb, double tau);
+bool outlines_collide_within(std::span<const Polygon> a, const Vec2& va, std::span<const Polygon> b,
+                             const Vec2& vb, double tau);
 
 }  // namespace matrvo

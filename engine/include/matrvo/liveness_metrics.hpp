@@ -73,7 +73,8 @@ struct LivenessSummary {
 class LivenessTracker {
   public:
     LivenessTracker() = default;
-    LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt, LivenessMetricParams params = {});
+    LivenessTracker(std::vector<LivenessAgentSpec> agents, double dt,
+                    LivenessMetricParams params = {});
 
     // One sample: positions[i] is agent i's origin. Allocation-free.
     void observe(std::span<const Vec2> positions);

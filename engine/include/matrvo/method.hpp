@@ -21,7 +21,8 @@ std::string_view method_name(Method m);
 std::optional<Method> parse_method(std::string_view name);
 // Every method, in declaration order.
 std::span<const Method> all_methods();
-// The comma-separated list of names, for help and error messages ("orca, ervo, matrvo, matrvo-pre").
+// The comma-separated list of names, for help and error messages ("orca, ervo, matrvo,
+// matrvo-pre").
 std::string method_names();
 
 }  // namespace matrvo

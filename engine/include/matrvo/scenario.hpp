@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "matrvo/types.hpp"
-#include "matrvo/shape_model.hpp"
 #include "matrvo/agent_def.hpp"
+#include "matrvo/shape_model.hpp"
 #include "matrvo/sim_params.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 
@@ -39,8 +39,8 @@ enum class GeneratorKind { ring, two_streams, lattice, box };
 //   ring:        `count` agents evenly on a circle (center, radius), goal = antipodal point.
 //   two_streams: `count` agents in two perpendicular blocks of rows x columns `spacing` apart;
 //                block 1 starts `offset` left of `center` moving +x, block 2 `offset` below
-//                moving +y; each goal is 2*offset + (cols-1)*spacing further along its direction, so
-//                each block ends up past the crossing.
+//                moving +y; each goal is 2*offset + (cols-1)*spacing further along its direction,
+//                so each block ends up past the crossing.
 //   lattice:     rows x cols grid at `origin`, `spacing` apart; goal = position + goal_offset.
 //   box:         `count` agents at seeded random, non-overlapping positions in [min, max];
 //                goal = position translated by (goal_min - min). Several boxes = groups.
@@ -78,8 +78,8 @@ struct Scenario {
     // read from the file: the world's options give the threads, `seed` the liveness seed.
     SimParams params;
     double time_step = 0.1;
-    int max_tuples = 0;  // CTMAT tuple cap per shape (CtmatOptions::max_tuples); 0: no cap
-    double via_radius = 1.0;    // m, a waypoint counts as passed within this distance
+    int max_tuples = 0;       // CTMAT tuple cap per shape (CtmatOptions::max_tuples); 0: no cap
+    double via_radius = 1.0;  // m, a waypoint counts as passed within this distance
     std::uint64_t seed = 1;
     double duration = 60.0;  // s; steps = ceil(duration / time_step) unless max_steps > 0
     int max_steps = 0;

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "matrvo/scenario.hpp"
 #include "matrvo/liveness_metrics.hpp"
+#include "matrvo/scenario.hpp"
 
 namespace matrvo {
 

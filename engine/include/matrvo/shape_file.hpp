@@ -13,8 +13,8 @@ namespace matrvo {
 
 struct ShapeDef {
     std::string name;
-    Polygon vertices;  // validated, counter-clockwise (clockwise input is reversed)
-    double mass = 0.0; // kg; 0 when neither mass nor density is given
+    Polygon vertices;   // validated, counter-clockwise (clockwise input is reversed)
+    double mass = 0.0;  // kg; 0 when neither mass nor density is given
     double density = 0.0;
 };
 

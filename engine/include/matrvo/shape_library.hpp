@@ -16,7 +16,7 @@
 namespace matrvo {
 
 class ShapeLibrary {
-public:
+  public:
     explicit ShapeLibrary(std::filesystem::path directory, CtmatOptions defaults = {});
 
     const std::filesystem::path& directory() const { return dir_; }
@@ -46,7 +46,7 @@ public:
     // Drop every cached model and the name index (after files changed on disk).
     void clear();
 
-private:
+  private:
     struct IndexEntry {
         std::vector<std::filesystem::path> files;  // more than one: ambiguous
     };

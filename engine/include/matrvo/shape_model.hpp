@@ -29,12 +29,12 @@ struct CtmatOptions {
 
 struct ShapeModel {
     std::string name;
-    Polygon outline;      // validated, counter-clockwise
-    double area = 0.0;    // outline area, m^2
-    double mass = 0.0;    // kg (from the file, or density * area)
-    Ctmat ctmat;          // union of tuples contains the outline (Theorem 1)
-    Circle disc;          // minimum enclosing disc
-    Ellipse ellipse;      // minimum enclosing ellipse
+    Polygon outline;    // validated, counter-clockwise
+    double area = 0.0;  // outline area, m^2
+    double mass = 0.0;  // kg (from the file, or density * area)
+    Ctmat ctmat;        // union of tuples contains the outline (Theorem 1)
+    Circle disc;        // minimum enclosing disc
+    Ellipse ellipse;    // minimum enclosing ellipse
 };
 
 }  // namespace matrvo

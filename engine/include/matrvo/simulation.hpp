@@ -17,11 +17,11 @@
 #include <optional>
 #include <vector>
 
-#include "matrvo/types.hpp"
 #include "matrvo/agent_def.hpp"
 #include "matrvo/half_plane.hpp"
 #include "matrvo/method.hpp"
 #include "matrvo/sim_params.hpp"
+#include "matrvo/types.hpp"
 
 namespace matrvo {
 
@@ -40,18 +40,17 @@ struct ObstacleId {
     bool operator==(const ObstacleId&) const = default;
 };
 
-
 // Counters of the last compute_velocities call (cheap; for tests and benchmarks).
 struct StepStats {
     std::size_t agents = 0;
-    std::size_t neighbour_pairs = 0;   // sum over agents of neighbours kept
-    std::size_t half_planes = 0;       // agent + obstacle lines handed to the LP
-    std::size_t shortened = 0;         // agents infeasible at the full horizon (horizon_backoff)
-    std::size_t infeasible = 0;        // agents that needed the least-penetration fallback
+    std::size_t neighbour_pairs = 0;  // sum over agents of neighbours kept
+    std::size_t half_planes = 0;      // agent + obstacle lines handed to the LP
+    std::size_t shortened = 0;        // agents infeasible at the full horizon (horizon_backoff)
+    std::size_t infeasible = 0;       // agents that needed the least-penetration fallback
 };
 
 class Simulation {
-public:
+  public:
     explicit Simulation(const SimParams& params = {});
     ~Simulation();
     Simulation(const Simulation&) = delete;
@@ -128,7 +127,7 @@ public:
     // their tables are not built yet, it builds private ones each call.
     std::vector<HalfPlane> constraints(AgentId id, double dt) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

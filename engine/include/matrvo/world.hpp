@@ -14,12 +14,12 @@
 #include <utility>
 #include <vector>
 
-#include "matrvo/scenario.hpp"
-#include "matrvo/simulation.hpp"
 #include "matrvo/broad_phase.hpp"
 #include "matrvo/exact_contact.hpp"
 #include "matrvo/liveness_metrics.hpp"
 #include "matrvo/route_planner.hpp"
+#include "matrvo/scenario.hpp"
+#include "matrvo/simulation.hpp"
 
 namespace matrvo {
 
@@ -31,18 +31,18 @@ struct WorldOptions {
 // Cumulative counters since the world was created.
 struct RunStats {
     int ticks = 0;
-    std::size_t exact_collision_ticks = 0;     // pair-ticks whose exact outlines intersect
+    std::size_t exact_collision_ticks = 0;  // pair-ticks whose exact outlines intersect
     std::set<std::pair<int, int>> exact_collision_pairs;  // distinct agent pairs (i < j)
     std::size_t obstacle_collision_ticks = 0;  // agent-obstacle pair-ticks, exact outlines
     std::size_t skin_contact_ticks = 0;        // agent pairs Box2D reports touching (2 cm skin)
     double total_step_ms = 0.0;                // steering + physics, all ticks
     double max_step_ms = 0.0;
-    double completion_time = -1.0;             // first time every agent was at its goal; < 0: not yet
-    std::vector<double> arrival_time;          // per agent, first time at its goal; < 0: not yet
+    double completion_time = -1.0;     // first time every agent was at its goal; < 0: not yet
+    std::vector<double> arrival_time;  // per agent, first time at its goal; < 0: not yet
 };
 
 class World {
-public:
+  public:
     World(const LoadedScenario& scenario, const WorldOptions& options);
     ~World();
     World(const World&) = delete;
@@ -83,14 +83,14 @@ public:
     // FNV-1a hash of every pose at every tick so far (bit-exact), for determinism tests.
     std::uint64_t trajectory_hash() const { return hash_; }
 
-private:
+  private:
     struct Agent {
         AgentId id;
         std::shared_ptr<const ShapeModel> shape;
         std::shared_ptr<const std::vector<Polygon>> local;
-        std::optional<Vec2> goal;          // the final goal (at_goal)
-        std::vector<Vec2> via;             // waypoints before it (ScenarioAgent::via)
-        std::size_t next_via = 0;          // the steering goal is via[next_via] while < size
+        std::optional<Vec2> goal;               // the final goal (at_goal)
+        std::vector<Vec2> via;                  // waypoints before it (ScenarioAgent::via)
+        std::size_t next_via = 0;               // the steering goal is via[next_via] while < size
         const RoutePlanner* planner = nullptr;  // none without obstacles
         double goal_radius = 0.5;
         void* body = nullptr;  // b2Body*, kept opaque so that Box2D stays out of this header
