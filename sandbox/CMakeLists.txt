@@ -14,6 +14,10 @@ target_link_libraries(sandbox PRIVATE matrvo_engine matrvo_bench_scenes CLI11::C
 target_compile_definitions(sandbox PRIVATE MATRVO_WITH_FRONTEND=$<BOOL:${MATRVO_BUILD_FRONTEND}>
   MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
 set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# Charts of run, audit and bench (--plot FILE.svg|png, cli/plot_*.cpp): cairo's SVG and image
+# surfaces, so that one drawing code makes both formats.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(sandbox PRIVATE PkgConfig::CAIRO)
 
 if(MATRVO_BUILD_FRONTEND)
   find_package(SDL2 REQUIRED CONFIG)

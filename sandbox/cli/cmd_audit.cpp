@@ -1,20 +1,24 @@
-// sandbox audit SCENARIO.json [--methods orca,ervo,matrvo] [--steps N] [--threads T] [--json]
+// sandbox audit SCENARIO.json [--methods orca,ervo,matrvo] [--steps N] [--threads T]
+//                            [--plot FILE.svg|png] [--json]
 // The physics-validated false-positive audit (docs/audit.md).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli/liveness_report.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/plot_audit.hpp"
+#include "cli/plot_canvas.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
-#include "matrvo/scenario.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/scenario.hpp"
 
 namespace {
 
@@ -23,6 +27,7 @@ struct AuditArgs {
     std::string methods = "orca,ervo,matrvo";
     int steps = 0;
     int threads = 1;
+    std::string plot;
     bool json = false;
 };
 
@@ -33,8 +38,9 @@ std::vector<matrvo::Method> parse_methods(const std::string& list) {
     while (std::getline(ss, name, ',')) {
         const auto m = matrvo::parse_method(name);
         if (!m)
-            throw matrvo::InputError("", "--methods", "unknown method '" + name + "' (expected " +
-                                                          matrvo::method_names() + ")");
+            throw matrvo::InputError(
+                "", "--methods",
+                "unknown method '" + name + "' (expected " + matrvo::method_names() + ")");
         out.push_back(*m);
     }
     if (out.empty()) throw matrvo::InputError("", "--methods", "empty list");
@@ -44,23 +50,33 @@ std::vector<matrvo::Method> parse_methods(const std::string& list) {
 // The representation each method steers with (the paper's Table 1 pairs them this way).
 matrvo::Representation own_representation(matrvo::Method m) {
     switch (m) {
-        case matrvo::Method::orca: return matrvo::Representation::disc;
-        case matrvo::Method::ervo: return matrvo::Representation::ellipse;
-        default: return matrvo::Representation::ctmat;
+        case matrvo::Method::orca:
+            return matrvo::Representation::disc;
+        case matrvo::Method::ervo:
+            return matrvo::Representation::ellipse;
+        default:
+            return matrvo::Representation::ctmat;
     }
 }
 
 int audit(const AuditArgs& a) {
     const auto methods = parse_methods(a.methods);
     if (a.threads < 1) throw matrvo::InputError("", "--threads", "must be >= 1");
+    std::optional<matrvo::cli::plot::PlotFile> plot;
+    if (!a.plot.empty()) plot.emplace(a.plot, a.scenario);
     const matrvo::LoadedScenario sc =
         matrvo::load_scenario(a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
     const int steps = a.steps > 0 ? a.steps : sc.scenario.steps();
     std::vector<matrvo::AuditResult> results;
     for (matrvo::Method m : methods) {
         matrvo::cli::Progress bar("audit " + std::string(matrvo::method_name(m)));
-        results.push_back(matrvo::run_audit(sc, m, steps, a.threads,
-                                            [&](int d, int t) { bar.update(d, t); }));
+        results.push_back(
+            matrvo::run_audit(sc, m, steps, a.threads, [&](int d, int t) { bar.update(d, t); }));
+    }
+    if (plot) {
+        std::vector<matrvo::Representation> steers;
+        for (matrvo::Method m : methods) steers.push_back(own_representation(m));
+        matrvo::cli::plot::write_audit_plot(*plot, sc.scenario.name, results, steers);
     }
     if (a.json) {
         nlohmann::json rows = nlohmann::json::array(), exact = nlohmann::json::object();
@@ -110,7 +126,8 @@ int audit(const AuditArgs& a) {
                         std::string(matrvo::method_name(r.method)).c_str(),
                         std::string(matrvo::representation_name(rep)).c_str(), c.checked,
                         c.predicted, c.false_positives, 100.0 * c.fp_ratio(), c.overlaps,
-                        c.false_negatives, rep == own_representation(r.method) ? "  <- steers" : "");
+                        c.false_negatives,
+                        rep == own_representation(r.method) ? "  <- steers" : "");
         }
     }
     std::printf("\n%-7s %10s %12s %12s %14s\n", "method", "at goal", "exact pairs", "pair-ticks",
@@ -140,8 +157,9 @@ int audit(const AuditArgs& a) {
 }
 
 matrvo::cli::Register reg([](CLI::App& app) {
-    auto* sub = app.add_subcommand("audit", "False-positive audit of disc, ellipse and CTMAT "
-                                            "against the exact outlines");
+    auto* sub = app.add_subcommand("audit",
+                                   "False-positive audit of disc, ellipse and CTMAT "
+                                   "against the exact outlines");
     auto args = std::make_shared<AuditArgs>();
     sub->add_option("scenario", args->scenario, "Scenario JSON file")->required();
     sub->add_option("--methods", args->methods, "Comma-separated methods to simulate");
@@ -150,6 +168,8 @@ matrvo::cli::Register reg([](CLI::App& app) {
         ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxSteps));
     sub->add_option("--threads", args->threads, "Steering threads")
         ->check(matrvo::cli::integer_in(1, matrvo::limits::kMaxThreads));
+    sub->add_option("--plot", args->plot,
+                    "Write the false-positive ratios as a chart (FILE.svg or FILE.png)");
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = audit(*args); });
 });

@@ -1,25 +1,29 @@
-// sandbox bench [--agents N,...] [--methods orca,ervo,matrvo,matrvo-pre] [--tuples K] [--threads T,...]
-//               [--steps S] [--scenes ring,lattice] [--json]
+// sandbox bench [--agents N,...] [--methods orca,ervo,matrvo,matrvo-pre] [--tuples K] [--threads
+// T,...]
+//               [--steps S] [--scenes ring,lattice] [--plot FILE.svg|png] [--json]
 // Steering speed of every method on the same outlines: the antipodal circle and a dense lattice
 // crossing. Methods are measured interleaved, step by step in one run, so that machine noise
 // affects them alike; the first step (buffers growing) is not timed.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench/bench_scenes.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/plot_bench.hpp"
+#include "cli/plot_canvas.hpp"
 #include "command.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/limits.hpp"
 #include "matrvo/shape_library.hpp"
-#include "bench/bench_scenes.hpp"
 #include "matrvo/simulation.hpp"
 
 namespace {
@@ -36,6 +40,7 @@ struct BenchArgs {
     int steps = 50;
     double dt = 0.1;
     int horizon_backoff = matrvo::SimParams{}.horizon_backoff;
+    std::string plot;
     bool json = false;
 };
 
@@ -68,8 +73,9 @@ std::vector<matrvo::Method> parse_methods(const std::string& list) {
     for (const std::string& s : split(list)) {
         const auto m = matrvo::parse_method(s);
         if (!m)
-            throw InputError("", "--methods",
-                             "unknown method '" + s + "' (expected " + matrvo::method_names() + ")");
+            throw InputError(
+                "", "--methods",
+                "unknown method '" + s + "' (expected " + matrvo::method_names() + ")");
         out.push_back(*m);
     }
     if (out.empty()) throw InputError("", "--methods", "empty list");
@@ -117,8 +123,7 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
         sims.push_back(std::move(sim));
     }
     std::vector<double> seconds(methods.size(), 0.0), cpu(methods.size(), 0.0),
-        neigh(methods.size(), 0.0),
-        lines(methods.size(), 0.0), infeasible(methods.size(), 0.0);
+        neigh(methods.size(), 0.0), lines(methods.size(), 0.0), infeasible(methods.size(), 0.0);
     for (int s = 0; s < a.steps; ++s) {
         for (std::size_t k = 0; k < methods.size(); ++k) {
             const double c0 = process_cpu_seconds();
@@ -138,10 +143,18 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
     for (std::size_t k = 0; k < methods.size(); ++k) {
         rows.push_back(Row{scene, methods[k], n, threads, a.steps, 1e3 * seconds[k] / a.steps,
                            1e6 * seconds[k] / agent_steps, 1e3 * cpu[k] / a.steps,
-                           neigh[k] / agent_steps,
-                           lines[k] / agent_steps, infeasible[k] / agent_steps});
+                           neigh[k] / agent_steps, lines[k] / agent_steps,
+                           infeasible[k] / agent_steps});
     }
     return rows;
+}
+
+void write_plot(matrvo::cli::plot::PlotFile& file, const std::vector<Row>& rows, int steps) {
+    std::vector<matrvo::cli::plot::BenchPoint> points;
+    for (const Row& x : rows)
+        points.push_back({x.scene, std::string(matrvo::method_name(x.method)), x.agents, x.threads,
+                          x.ms_per_step});
+    matrvo::cli::plot::write_bench_plot(file, points, steps);
 }
 
 int bench(const BenchArgs& a) {
@@ -150,11 +163,17 @@ int bench(const BenchArgs& a) {
     const auto threads = parse_ints(a.threads, "--threads", 1, matrvo::limits::kMaxThreads);
     std::vector<std::pair<std::string, Generator>> scenes;
     for (const std::string& s : split(a.scenes)) {
-        if (s == "ring") scenes.emplace_back(s, &ring);
-        else if (s == "lattice") scenes.emplace_back(s, &lattice);
-        else throw InputError("", "--scenes", "unknown scene '" + s + "' (expected ring, lattice)");
+        if (s == "ring")
+            scenes.emplace_back(s, &ring);
+        else if (s == "lattice")
+            scenes.emplace_back(s, &lattice);
+        else
+            throw InputError("", "--scenes", "unknown scene '" + s + "' (expected ring, lattice)");
     }
     if (scenes.empty()) throw InputError("", "--scenes", "empty list");
+    std::optional<matrvo::cli::plot::PlotFile> plot;
+    // Opened before the runs, so that a bad --plot fails at once; bench reads no user file.
+    if (!a.plot.empty()) plot.emplace(a.plot, std::filesystem::path());
 
     matrvo::ShapeLibrary lib(a.shapes_dir);
     std::vector<matrvo::ShapePtr> shapes;
@@ -174,14 +193,16 @@ int bench(const BenchArgs& a) {
                 rows.insert(rows.end(), r.begin(), r.end());
                 if (!a.json) {
                     for (const Row& x : r)
-                        std::printf("%-8s %-10s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
-                                    "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
-                                    x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
-                                    x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
-                                    x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible);
+                        std::printf(
+                            "%-8s %-10s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
+                            "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
+                            x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
+                            x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
+                            x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible);
                     std::fflush(stdout);
                 }
             }
+    if (plot) write_plot(*plot, rows, a.steps);
     if (a.json) {
         nlohmann::json out;
         out["rows"] = nlohmann::json::array();
@@ -203,25 +224,29 @@ int bench(const BenchArgs& a) {
         std::cout << out.dump(2) << "\n";
     } else {
         std::printf("shapes:");
-        for (const auto& s : shapes) std::printf(" %s(%zu tuples)", s->name.c_str(), s->ctmat.tuples.size());
+        for (const auto& s : shapes)
+            std::printf(" %s(%zu tuples)", s->name.c_str(), s->ctmat.tuples.size());
         std::printf("\n");
     }
     return 0;
 }
 
 matrvo::cli::Register reg([](CLI::App& app) {
-    auto* sub = app.add_subcommand("bench", "Steering speed per method: antipodal circle and lattice crossing");
+    auto* sub = app.add_subcommand(
+        "bench", "Steering speed per method: antipodal circle and lattice crossing");
     auto args = std::make_shared<BenchArgs>();
     using matrvo::cli::integer_in;
     namespace limits = matrvo::limits;
-    sub->add_option("--agents", args->agents, "Comma-separated agent counts")->capture_default_str();
+    sub->add_option("--agents", args->agents, "Comma-separated agent counts")
+        ->capture_default_str();
     sub->add_option("--methods", args->methods, "Comma-separated methods")->capture_default_str();
     sub->add_option(
            "--tuples", args->tuples,
            "Use one elongated outline (bus) with CTMAT capped at K tuples (0: mixed shapes)")
         ->check(integer_in(0, limits::kMaxTuples))
         ->capture_default_str();
-    sub->add_option("--threads", args->threads, "Comma-separated thread counts")->capture_default_str();
+    sub->add_option("--threads", args->threads, "Comma-separated thread counts")
+        ->capture_default_str();
     sub->add_option("--steps", args->steps, "Timed steps per run")
         ->check(integer_in(1, limits::kMaxSteps))
         ->capture_default_str();
@@ -234,6 +259,8 @@ matrvo::cli::Register reg([](CLI::App& app) {
         ->check(integer_in(0, limits::kMaxHorizonBackoff))
         ->capture_default_str();
     sub->add_option("--shapes", args->shapes_dir, "Shape library directory")->capture_default_str();
+    sub->add_option("--plot", args->plot,
+                    "Write ms per step against agents as a chart (FILE.svg or FILE.png)");
     sub->add_flag("--json", args->json, "Print one JSON document");
     sub->callback([args] { matrvo::cli::exit_code() = bench(*args); });
 });

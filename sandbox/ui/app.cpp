@@ -25,7 +25,9 @@ double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-ImGuiContext* ctx(void* p) { return static_cast<ImGuiContext*>(p); }
+ImGuiContext* ctx(void* p) {
+    return static_cast<ImGuiContext*>(p);
+}
 
 bool display_available() {
     const char* drv = std::getenv("SDL_VIDEODRIVER");
@@ -49,17 +51,28 @@ void setup_imgui(int width, int height) {
         io.Fonts->AddFontDefault();  // fonts-dejavu-core missing: ImGui's built-in font
     }
     // Keys are SDL scancodes, the same numbers sessions and recordings use.
-    const std::pair<ImGuiKey, SDL_Scancode> keys[] = {
-        {ImGuiKey_Tab, SDL_SCANCODE_TAB},         {ImGuiKey_LeftArrow, SDL_SCANCODE_LEFT},
-        {ImGuiKey_RightArrow, SDL_SCANCODE_RIGHT}, {ImGuiKey_UpArrow, SDL_SCANCODE_UP},
-        {ImGuiKey_DownArrow, SDL_SCANCODE_DOWN},  {ImGuiKey_PageUp, SDL_SCANCODE_PAGEUP},
-        {ImGuiKey_PageDown, SDL_SCANCODE_PAGEDOWN}, {ImGuiKey_Home, SDL_SCANCODE_HOME},
-        {ImGuiKey_End, SDL_SCANCODE_END},         {ImGuiKey_Insert, SDL_SCANCODE_INSERT},
-        {ImGuiKey_Delete, SDL_SCANCODE_DELETE},   {ImGuiKey_Backspace, SDL_SCANCODE_BACKSPACE},
-        {ImGuiKey_Space, SDL_SCANCODE_SPACE},     {ImGuiKey_Enter, SDL_SCANCODE_RETURN},
-        {ImGuiKey_Escape, SDL_SCANCODE_ESCAPE},   {ImGuiKey_KeyPadEnter, SDL_SCANCODE_KP_ENTER},
-        {ImGuiKey_A, SDL_SCANCODE_A}, {ImGuiKey_C, SDL_SCANCODE_C}, {ImGuiKey_V, SDL_SCANCODE_V},
-        {ImGuiKey_X, SDL_SCANCODE_X}, {ImGuiKey_Y, SDL_SCANCODE_Y}, {ImGuiKey_Z, SDL_SCANCODE_Z}};
+    const std::pair<ImGuiKey, SDL_Scancode> keys[] = {{ImGuiKey_Tab, SDL_SCANCODE_TAB},
+                                                      {ImGuiKey_LeftArrow, SDL_SCANCODE_LEFT},
+                                                      {ImGuiKey_RightArrow, SDL_SCANCODE_RIGHT},
+                                                      {ImGuiKey_UpArrow, SDL_SCANCODE_UP},
+                                                      {ImGuiKey_DownArrow, SDL_SCANCODE_DOWN},
+                                                      {ImGuiKey_PageUp, SDL_SCANCODE_PAGEUP},
+                                                      {ImGuiKey_PageDown, SDL_SCANCODE_PAGEDOWN},
+                                                      {ImGuiKey_Home, SDL_SCANCODE_HOME},
+                                                      {ImGuiKey_End, SDL_SCANCODE_END},
+                                                      {ImGuiKey_Insert, SDL_SCANCODE_INSERT},
+                                                      {ImGuiKey_Delete, SDL_SCANCODE_DELETE},
+                                                      {ImGuiKey_Backspace, SDL_SCANCODE_BACKSPACE},
+                                                      {ImGuiKey_Space, SDL_SCANCODE_SPACE},
+                                                      {ImGuiKey_Enter, SDL_SCANCODE_RETURN},
+                                                      {ImGuiKey_Escape, SDL_SCANCODE_ESCAPE},
+                                                      {ImGuiKey_KeyPadEnter, SDL_SCANCODE_KP_ENTER},
+                                                      {ImGuiKey_A, SDL_SCANCODE_A},
+                                                      {ImGuiKey_C, SDL_SCANCODE_C},
+                                                      {ImGuiKey_V, SDL_SCANCODE_V},
+                                                      {ImGuiKey_X, SDL_SCANCODE_X},
+                                                      {ImGuiKey_Y, SDL_SCANCODE_Y},
+                                                      {ImGuiKey_Z, SDL_SCANCODE_Z}};
     for (const auto& [k, sc] : keys) io.KeyMap[k] = sc;
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 0.0f;
@@ -141,15 +154,19 @@ void App::apply(const InputEvent& e) {
     switch (e.kind) {
         case InputKind::mouse_move:
             mouse_ = e.screen;
-            io.MousePos = ImVec2(static_cast<float>(e.screen.x()), static_cast<float>(e.screen.y()));
+            io.MousePos =
+                ImVec2(static_cast<float>(e.screen.x()), static_cast<float>(e.screen.y()));
             break;
         case InputKind::mouse_down:
         case InputKind::mouse_up:
             mouse_ = e.screen;
-            io.MousePos = ImVec2(static_cast<float>(e.screen.x()), static_cast<float>(e.screen.y()));
+            io.MousePos =
+                ImVec2(static_cast<float>(e.screen.x()), static_cast<float>(e.screen.y()));
             io.MouseDown[e.button] = e.kind == InputKind::mouse_down;
             break;
-        case InputKind::wheel: io.MouseWheel += static_cast<float>(e.wheel); break;
+        case InputKind::wheel:
+            io.MouseWheel += static_cast<float>(e.wheel);
+            break;
         case InputKind::key_down:
         case InputKind::key_up:
             if (e.key > 0 && e.key < 512) io.KeysDown[e.key] = e.kind == InputKind::key_down;
@@ -157,7 +174,9 @@ void App::apply(const InputEvent& e) {
             io.KeyShift = e.shift;
             io.KeyAlt = e.alt;
             break;
-        case InputKind::text: io.AddInputCharactersUTF8(e.text.c_str()); break;
+        case InputKind::text:
+            io.AddInputCharactersUTF8(e.text.c_str());
+            break;
     }
 }
 
@@ -170,7 +189,8 @@ FrameTiming App::frame(const std::vector<InputEvent>& events) {
     if (!keys_up_.empty()) io.KeyCtrl = io.KeyShift = io.KeyAlt = false;
     keys_up_.clear();
     for (const InputEvent& e : events) apply(e);
-    io.DisplaySize = ImVec2(static_cast<float>(options_.width), static_cast<float>(options_.height));
+    io.DisplaySize =
+        ImVec2(static_cast<float>(options_.width), static_cast<float>(options_.height));
     io.DeltaTime = 1.0f / 30.0f;
 
     ImGui::NewFrame();
@@ -188,12 +208,15 @@ FrameTiming App::frame(const std::vector<InputEvent>& events) {
     t.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     t.ui_ms = ms_since(t2) + t.build_ms;
     ++frames_;
+    if (on_frame_) on_frame_();
     if (window_) present();
     t.total_ms = ms_since(t0);
     return t;
 }
 
-const std::vector<std::uint8_t>& App::pixels() { return gl_->read_rgba(); }
+const std::vector<std::uint8_t>& App::pixels() {
+    return gl_->read_rgba();
+}
 
 void App::screenshot(const std::filesystem::path& file, std::string_view field) {
     render::write_png(file, pixels(), options_.width, options_.height, field);
@@ -231,12 +254,15 @@ void App::present() {
 
 Vec2 App::resolve(const Target& t) const {
     switch (t.space) {
-        case Target::Space::screen: return t.p;
-        case Target::Space::scene: return editor_->camera().to_screen(t.p);
+        case Target::Space::screen:
+            return t.p;
+        case Target::Space::scene:
+            return editor_->camera().to_screen(t.p);
         case Target::Space::widget:
             if (const Rect* r = editor_->widget(t.widget)) return r->centre();
             throw std::runtime_error("no widget labelled '" + t.widget + "' is on screen");
-        case Target::Space::none: break;
+        case Target::Space::none:
+            break;
     }
     return mouse_;
 }
@@ -260,11 +286,14 @@ int App::play(const Session& session, std::ostream& log, std::ostream& errors) {
                 while (time() < *s.at) frame();
             using K = SessionStep::Kind;
             switch (s.kind) {
-                case K::move: frame({ev(InputKind::mouse_move, resolve(s.target))}); break;
+                case K::move:
+                    frame({ev(InputKind::mouse_move, resolve(s.target))});
+                    break;
                 case K::press:
                 case K::release: {
                     const Vec2 p = resolve(s.target);
-                    if (s.target.space != Target::Space::none) frame({ev(InputKind::mouse_move, p)});
+                    if (s.target.space != Target::Space::none)
+                        frame({ev(InputKind::mouse_move, p)});
                     frame({ev(s.kind == K::press ? InputKind::mouse_down : InputKind::mouse_up, p,
                               s.button)});
                     frame();  // settle (see click)
@@ -380,16 +409,21 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
             e.shift = mods & KMOD_SHIFT;
             e.alt = mods & KMOD_ALT;
             switch (ev.type) {
-                case SDL_QUIT: quit = true; continue;
+                case SDL_QUIT:
+                    quit = true;
+                    continue;
                 case SDL_MOUSEMOTION:
                     e.kind = InputKind::mouse_move;
                     e.screen = Vec2(ev.motion.x, ev.motion.y);
                     break;
                 case SDL_MOUSEBUTTONDOWN:
                 case SDL_MOUSEBUTTONUP:
-                    e.kind = ev.type == SDL_MOUSEBUTTONDOWN ? InputKind::mouse_down : InputKind::mouse_up;
+                    e.kind = ev.type == SDL_MOUSEBUTTONDOWN ? InputKind::mouse_down
+                                                            : InputKind::mouse_up;
                     e.screen = Vec2(ev.button.x, ev.button.y);
-                    e.button = ev.button.button == SDL_BUTTON_LEFT ? 0 : ev.button.button == SDL_BUTTON_RIGHT ? 1 : 2;
+                    e.button = ev.button.button == SDL_BUTTON_LEFT    ? 0
+                               : ev.button.button == SDL_BUTTON_RIGHT ? 1
+                                                                      : 2;
                     break;
                 case SDL_MOUSEWHEEL:
                     e.kind = InputKind::wheel;
@@ -407,7 +441,8 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
                     if (ev.key.keysym.scancode == SDL_SCANCODE_F12 && ev.type == SDL_KEYDOWN) {
                         const std::string name = "shot_" + std::to_string(shots++);
                         screenshot(options_.out_dir / (name + ".png"));
-                        rec.add_screenshot(name, std::chrono::duration<double>(Clock::now() - start).count());
+                        rec.add_screenshot(
+                            name, std::chrono::duration<double>(Clock::now() - start).count());
                         continue;
                     }
                     e.kind = ev.type == SDL_KEYDOWN ? InputKind::key_down : InputKind::key_up;
@@ -422,7 +457,8 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
                     e.kind = InputKind::text;
                     e.text = ev.text.text;
                     break;
-                default: continue;
+                default:
+                    continue;
             }
             queue.push_back(e);
         }
@@ -434,8 +470,8 @@ void App::run_window(const std::optional<std::filesystem::path>& record, long ma
         for (; used < queue.size(); ++used) {
             now.push_back(queue[used]);
             const auto k = queue[used].kind;
-            if (k == InputKind::mouse_down || k == InputKind::mouse_up || k == InputKind::key_down ||
-                k == InputKind::key_up) {
+            if (k == InputKind::mouse_down || k == InputKind::mouse_up ||
+                k == InputKind::key_down || k == InputKind::key_up) {
                 ++used;
                 break;
             }

@@ -4,6 +4,7 @@
 // stay off-screen (SDL's dummy driver) and input comes from a session script.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -27,8 +28,8 @@ struct AppOptions {
     std::filesystem::path scenario;
     int width = 1280;
     int height = 720;
-    bool headless = false;   // never open a window even if a display exists
-    bool panels = true;      // draw the ImGui panels
+    bool headless = false;  // never open a window even if a display exists
+    bool panels = true;     // draw the ImGui panels
     int threads = 1;
     std::filesystem::path out_dir = ".";  // screenshots of sessions
     std::filesystem::path shapes_dir;     // empty: the shipped assets/shapes
@@ -43,7 +44,7 @@ struct FrameTiming {
 };
 
 class App {
-public:
+  public:
     explicit App(const AppOptions& options);  // throws InputError / ShaderError / runtime_error
     ~App();
 
@@ -64,12 +65,14 @@ public:
     const std::vector<std::uint8_t>& pixels();
     // Throws InputError naming the file and `field` when it cannot be written.
     void screenshot(const std::filesystem::path& file, std::string_view field = {});
+    // Called after every frame is rendered, its pixels ready in pixels() (a video of a session).
+    void on_frame(std::function<void()> f) { on_frame_ = std::move(f); }
     Editor& editor() { return *editor_; }
     int width() const { return options_.width; }
     int height() const { return options_.height; }
     double time() const { return frames_ / 30.0; }
 
-private:
+  private:
     void apply(const InputEvent& e);
     Vec2 resolve(const Target& t) const;
     // out_dir / `name` with symbolic links resolved; throws InputError (field `where`) when that
@@ -90,6 +93,7 @@ private:
     bool sdl_ = false;
     long frames_ = 0;
     std::vector<int> keys_up_;  // keys to release on the next frame
+    std::function<void()> on_frame_;
     Vec2 mouse_ = Vec2(-1, -1);
 };
 

@@ -116,7 +116,8 @@ TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
 
 TEST(CmdRun, RefusesToOverwriteTheScenarioFile) {
     const fs::path copy = tmp_dir() / "scenario.json";
-    fs::copy_file(kScenarios / "antipodal_bicycle.json", copy, fs::copy_options::overwrite_existing);
+    fs::copy_file(kScenarios / "antipodal_bicycle.json", copy,
+                  fs::copy_options::overwrite_existing);
     const std::string before = slurp(copy);
     const fs::path err = tmp_dir() / "err.txt";
     const auto r = sandbox("run " + copy.string() + " --steps 2 --record " + copy.string(), err);
@@ -132,7 +133,8 @@ TEST(CmdRun, BadInputIsAClearErrorWithExitCode2) {
     auto r = sandbox("run " + bad.string(), err);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(slurp(err).find("bad.json: /agents/0/position/1: expected a number"),
-              std::string::npos) << slurp(err);
+              std::string::npos)
+        << slurp(err);
     r = sandbox("run " + (kScenarios / "hallway.json").string() + " --method boids", err);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(slurp(err).find("--method: unknown method 'boids'"), std::string::npos) << slurp(err);
