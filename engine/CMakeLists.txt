@@ -52,6 +52,7 @@ set_target_properties(matrvo_geometry_cgal PROPERTIES POSITION_INDEPENDENT_CODE 
 
 matrvo_layer(matrvo_geometry DIR geometry
   PUBLIC_HEADERS types.hpp tuple.hpp polygon.hpp broad_phase.hpp exact_contact.hpp
+                 input_error.hpp limits.hpp
   PUBLIC_DEPS Eigen3::Eigen
   EXCLUDE convex_decomposition.cpp)
 target_sources(matrvo_geometry PRIVATE $<TARGET_OBJECTS:matrvo_geometry_cgal>)

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"MATRVO Sandbox: reciprocal collision avoidance between heterogeneous agents"};

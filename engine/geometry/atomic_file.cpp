@@ -14,7 +14,7 @@
 #include <system_error>
 #include <vector>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo {
 namespace {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 
 namespace matrvo {
 

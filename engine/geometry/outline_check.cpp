@@ -6,8 +6,8 @@
 #include <sstream>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/polygon.hpp"
 
 namespace matrvo {

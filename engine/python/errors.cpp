@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "bindings.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::python {
 

@@ -9,8 +9,8 @@
 
 #include "bindings.hpp"
 #include "geometry/input_file.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
 

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "bindings.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/ctmat_measure.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/polygon.hpp"
 #include "matrvo/shape_file.hpp"
 

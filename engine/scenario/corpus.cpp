@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/shape_file.hpp"
 #include "scenario/split_mix.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "scenario/split_mix.hpp"
 
 namespace matrvo {

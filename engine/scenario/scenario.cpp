@@ -11,13 +11,13 @@
 
 #include "geometry/atomic_file.hpp"
 #include "geometry/convex_decomposition.hpp"
-#include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
-#include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
 #include "matrvo/broad_phase.hpp"
 #include "matrvo/exact_contact.hpp"
 #include "matrvo/generators.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/polygon.hpp"
 #include "matrvo/shape_file.hpp"
 

@@ -7,11 +7,11 @@
 #include <sstream>
 #include <system_error>
 
-#include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
-#include "geometry/limits.hpp"
 #include "geometry/outline_check.hpp"
 #include "matrvo/ctmat_builder.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/polygon.hpp"
 #include "shape/proxies.hpp"
 

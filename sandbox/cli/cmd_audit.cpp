@@ -15,9 +15,9 @@
 #include "cli/plot_canvas.hpp"
 #include "cli/progress.hpp"
 #include "command.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/scenario.hpp"
 
 namespace {

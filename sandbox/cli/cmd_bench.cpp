@@ -21,8 +21,8 @@
 #include "cli/plot_bench.hpp"
 #include "cli/plot_canvas.hpp"
 #include "command.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/shape_library.hpp"
 #include "matrvo/simulation.hpp"
 

@@ -15,8 +15,8 @@
 
 #include "cli/liveness_report.hpp"
 #include "command.hpp"
-#include "geometry/input_error.hpp"
 #include "matrvo/corpus.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scene_run.hpp"
 
 namespace {

@@ -20,9 +20,9 @@
 #include "cli/svg_writer.hpp"
 #include "command.hpp"
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/ctmat_measure.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/polygon.hpp"
 #include "matrvo/shape_file.hpp"
 

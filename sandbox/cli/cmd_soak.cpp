@@ -23,7 +23,7 @@
 #include "cli/progress.hpp"
 #include "cli/soak_check.hpp"
 #include "command.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/shape_library.hpp"
 #include "matrvo/simulation.hpp"

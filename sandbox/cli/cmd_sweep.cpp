@@ -22,8 +22,8 @@
 #include "cli/sweep_spec.hpp"
 #include "command.hpp"
 #include "geometry/atomic_file.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/limits.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::cli::plot {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::cli {
 

@@ -3,8 +3,8 @@
 #include <fstream>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::cli {
 namespace {

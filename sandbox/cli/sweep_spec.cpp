@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <set>
 
-#include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
-#include "geometry/limits.hpp"
 #include "matrvo/corpus.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 
 namespace matrvo::cli {
 namespace {

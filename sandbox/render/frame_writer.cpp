@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/simulation.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_writer.hpp"

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "render/frame_writer.hpp"
 #include "render/gl_context.hpp"
 #include "render/scene_renderer.hpp"

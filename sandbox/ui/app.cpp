@@ -10,7 +10,7 @@
 #include <iostream>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "render/gl_context.hpp"
 #include "render/imgui_renderer.hpp"
 #include "render/png_writer.hpp"

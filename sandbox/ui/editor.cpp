@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "geometry/input_error.hpp"
 #include "matrvo/generators.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::ui {
 

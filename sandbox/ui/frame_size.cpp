@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::ui {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "geometry/angles.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/method.hpp"
 #include "matrvo/shape_file.hpp"
 #include "ui/editor.hpp"

@@ -11,8 +11,8 @@
 #include <type_traits>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo::ui {
 namespace {

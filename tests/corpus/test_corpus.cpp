@@ -13,8 +13,8 @@
 #include <set>
 #include <sstream>
 
-#include "geometry/input_error.hpp"
 #include "matrvo/corpus.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/scene_run.hpp"
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/shape_library.hpp"
 #include "ui/app.hpp"

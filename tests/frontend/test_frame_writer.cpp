@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "render/frame_writer.hpp"
 
 namespace matrvo::render {

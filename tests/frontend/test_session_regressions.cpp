@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "ui/session.hpp"
 
 namespace matrvo::ui {

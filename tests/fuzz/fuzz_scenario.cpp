@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
 

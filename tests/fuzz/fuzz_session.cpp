@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "ui/app.hpp"
 #include "ui/document.hpp"
 #include "ui/editor.hpp"

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "geometry/input_error.hpp"
 #include "matrvo/ctmat_measure.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/shape_file.hpp"
 #include "matrvo/tuple.hpp"
 

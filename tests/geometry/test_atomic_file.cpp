@@ -16,7 +16,7 @@
 #include <string>
 
 #include "geometry/atomic_file.hpp"
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/polygon.hpp"
 
 namespace matrvo {

@@ -9,8 +9,8 @@
 #include <random>
 
 #include "geometry/convex_decomposition.hpp"
-#include "geometry/input_error.hpp"
 #include "geometry/outline_check.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/polygon.hpp"
 
 namespace matrvo {

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/polygon.hpp"
 
 namespace matrvo {

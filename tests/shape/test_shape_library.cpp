@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "geometry/input_error.hpp"
+#include "matrvo/input_error.hpp"
 
 namespace matrvo {
 namespace {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "geometry/input_error.hpp"
 #include "matrvo/generators.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
 

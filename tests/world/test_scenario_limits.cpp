@@ -1,4 +1,4 @@
-// Scenario numbers past the documented limits (geometry/limits.hpp) are refused at load with the
+// Scenario numbers past the documented limits (matrvo/limits.hpp) are refused at load with the
 // JSON path and the limit; the inputs that used to crash Box2D or CGAL, hang or exhaust memory
 // are refused the same way; and the near-linear checks that replaced all-pairs loops give the
 // answers of the brute force.
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/input_error.hpp"
-#include "geometry/limits.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/scenario.hpp"
 
 namespace matrvo {

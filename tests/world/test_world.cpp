@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "geometry/input_error.hpp"
 #include "matrvo/audit.hpp"
+#include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
 #include "world/trajectory_recorder.hpp"

@@ -14,6 +14,8 @@
 #include "matrvo/exact_contact.hpp"
 #include "matrvo/generators.hpp"
 #include "matrvo/half_plane.hpp"
+#include "matrvo/input_error.hpp"
+#include "matrvo/limits.hpp"
 #include "matrvo/liveness_metrics.hpp"
 #include "matrvo/liveness_params.hpp"
 #include "matrvo/method.hpp"
