@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "geometry/angles.hpp"
 #include "matrvo/input_error.hpp"
 
 namespace matrvo::cli::plot {
@@ -257,7 +258,7 @@ void Axes::draw_axes(const std::string& x_label, const std::string& y_label,
     draw_text(cr, frame_.x + frame_.w / 2, frame_.y + frame_.h + 40, x_label, kLabelFont, 0.5);
     cairo_save(cr);
     cairo_translate(cr, frame_.x - 58, frame_.y + frame_.h / 2);
-    cairo_rotate(cr, -M_PI / 2);
+    cairo_rotate(cr, -kPi / 2);
     draw_text(cr, 0, 0, y_label, kLabelFont, 0.5);
     cairo_restore(cr);
     cairo_restore(cr);
@@ -348,7 +349,7 @@ void draw_marker(cairo_t* cr, double x, double y, const Rgb& colour, Marker shap
     cairo_new_path(cr);
     switch (shape) {
         case Marker::dot:
-            cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+            cairo_arc(cr, x, y, r, 0, kTwoPi);
             break;
         case Marker::square:
             cairo_rectangle(cr, x - r, y - r, size, size);
