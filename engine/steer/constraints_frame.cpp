@@ -111,18 +111,4 @@ ConstraintFrame StepFrame::view(std::span<const ShapeKind> kinds,
     return f;
 }
 
-double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
-    return f.speed_bound[a] + f.speed_bound[b];
-}
-
-VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
-    VoQuery q;
-    q.v_a = f.vel[a];
-    q.v_b = f.vel[b];
-    q.tau = f.tau;
-    q.dt = f.dt;
-    q.share = responsibility_share(f.responsibility[a], f.responsibility[b]);
-    return q;
-}
-
 }  // namespace matrvo

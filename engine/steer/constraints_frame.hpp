@@ -104,11 +104,17 @@ struct ConstraintScratch {
 
 // Upper bound of the relative speed of a and b over the horizon (new velocities are bounded by
 // the max speeds; the current ones may exceed them after set_state).
-double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b);
+inline double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
+    return f.speed_bound[a] + f.speed_bound[b];
+}
 
 // The velocity-obstacle query of agent a against neighbour b: current velocities, the agents'
 // horizon, the time step for the collision case, and a's share of the avoidance effort.
-VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b);
+// Inline, as max_relative_speed: both run once per neighbour pair.
+inline VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
+    return VoQuery{f.vel[a], f.vel[b], f.tau, f.dt,
+                   responsibility_share(f.responsibility[a], f.responsibility[b])};
+}
 
 // Agent lines of a against neighbour b, appended to `out`, one builder per representation.
 void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,

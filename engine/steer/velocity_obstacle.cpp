@@ -180,14 +180,43 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     return r;
 }
 
-HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share) {
-    // Permitted: (v - point) . n >= 0, i.e. the left side of direction = n rotated by -90 deg.
-    return HalfPlane{v_a + share * r.u, Vec2(r.normal.y(), -r.normal.x())};
-}
-
-double responsibility_share(double w_a, double w_b) {
-    const double s = w_a + w_b;
-    return s > 0.0 ? w_a / s : 0.5;
+VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt) {
+    const double d2 = c.squaredNorm();
+    const double l2 = d2 - r * r;
+    if (!(l2 > 0.0)) {
+        // The origin is in M: the collision case of vo_nearest.
+        const Circle m{c, r};
+        const Vec2 n = Vec2::UnitX();
+        return vo_nearest(CircleHullView{&m, &n, 1}, v, tau, dt);
+    }
+    VoNearest out;
+    // In M's scale (as vo_nearest): tau VO is the union of s M for s >= 1, v maps to p = v tau.
+    const Vec2 p = v * tau;
+    const Vec2 w = p - c;
+    const double wc = w.dot(c);
+    const double w2 = w.squaredNorm();
+    // w points into the wedge from c towards the origin bounded by the two tangent radii
+    // (-w . c > r |w|): the nearest boundary point is on the arc, c + r w / |w|.
+    if (wc < 0.0 && wc * wc > r * r * w2) {
+        const double wl = std::sqrt(w2);
+        const Vec2 n = w * (1.0 / wl);
+        out.u = (r - wl) / tau * n;  // (c + r n - p) / tau
+        out.normal = n;
+        out.inside = wl <= r;
+        return out;
+    }
+    // Otherwise on the leg on p's side of the line through the origin and c: p's foot on it lies
+    // past the tangent point, so the ray and its line agree. Ties (p on that line) go left, as
+    // the candidate order of vo_nearest does.
+    const double len = std::sqrt(l2);
+    const bool left = cross(c, p) >= 0.0;
+    const Vec2 side = left ? Vec2(r * perp(c)) : Vec2(-r * perp(c));
+    const Vec2 dir = (len * c + side) * (1.0 / d2);
+    const Vec2 n = left ? perp(dir) : Vec2(-perp(dir));
+    out.u = (p.dot(dir) / tau) * dir - v;
+    out.normal = n;
+    out.inside = p.dot(n) <= 0.0;
+    return out;
 }
 
 HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
@@ -195,9 +224,8 @@ HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
 }
 
 HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
-    const Circle c{b.c - a.c, a.r + b.r};
-    const Vec2 n = Vec2::UnitX();
-    return hull_half_plane(CircleHullView{&c, &n, 1}, q);
+    return half_plane_from(q.v_a, disc_vo_nearest(b.c - a.c, a.r + b.r, q.v_a - q.v_b, q.tau, q.dt),
+                           q.share);
 }
 
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
@@ -227,13 +255,6 @@ Circle tuple_bounding_disc(const Circle& c0, const Circle& c1) {
     if (len + c0.r <= c1.r) return c1;
     const double radius = 0.5 * (len + c0.r + c1.r);
     return Circle{c0.c + (radius - c0.r) / len * d, radius};
-}
-
-bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed, double tau) {
-    // gap = |d| - r_a - r_b > s tau  <=>  |d|^2 > (r_a + r_b + s tau)^2 (both sides >= 0): no
-    // square root on this per-pair test.
-    const double reach = bound_a.r + bound_b.r + max_relative_speed * tau;
-    return !((bound_b.c - bound_a.c).squaredNorm() > reach * reach);
 }
 
 }  // namespace matrvo

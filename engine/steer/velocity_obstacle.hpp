@@ -21,11 +21,23 @@ struct VoNearest {
 // tau > 0 is the horizon, dt > 0 the time step used when the shapes already overlap.
 VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt);
 
+// The same for one disc M = disc(c, r) in closed form (the ORCA case): the cone's two legs and
+// its arc are told apart by the angle of v tau - c, so there is no candidate search. It answers
+// what vo_nearest answers for a one-circle hull (tests/steer/test_disc_vo.cpp compares them) in
+// fewer operations: one square root outside the arc, two on it. An overlapping pair goes to
+// vo_nearest.
+VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt);
+
 // Half-plane for A: through v_A + share * u, permitted side {v : (v - point) . normal >= 0}.
-HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share);
+inline HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share) {
+    return HalfPlane{v_a + share * r.u, Vec2(r.normal.y(), -r.normal.x())};
+}
 
 // Responsibility split of ORCA generalised to weights: A takes w_a / (w_a + w_b) of the change.
-double responsibility_share(double w_a, double w_b);
+inline double responsibility_share(double w_a, double w_b) {
+    const double s = w_a + w_b;
+    return s > 0.0 ? w_a / s : 0.5;
+}
 
 struct VoQuery {
     Vec2 v_a = Vec2::Zero();
@@ -55,7 +67,13 @@ HalfPlane obstacle_segment_half_plane(const Circle& a0, const Circle& a1, const 
 Circle tuple_bounding_disc(const Circle& c0, const Circle& c1);
 // Conservative skip test: two shapes inside discs a and b whose relative speed never exceeds
 // max_relative_speed cannot touch within tau when the discs' gap exceeds max_relative_speed * tau.
-// Returns false only in that provable case.
-bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed, double tau);
+// Returns false only in that provable case. Inline: it runs once per neighbour pair and edge.
+inline bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_relative_speed,
+                     double tau) {
+    // gap = |d| - r_a - r_b > s tau  <=>  |d|^2 > (r_a + r_b + s tau)^2 (both sides >= 0): no
+    // square root on this per-pair test.
+    const double reach = bound_a.r + bound_b.r + max_relative_speed * tau;
+    return !((bound_b.c - bound_a.c).squaredNorm() > reach * reach);
+}
 
 }  // namespace matrvo
