@@ -74,7 +74,9 @@ if(MATRVO_FUZZ)
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${name}
               -DSECONDS=${MATRVO_FUZZ_SECONDS}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
-    set_tests_properties(${t} PROPERTIES LABELS fuzz TIMEOUT 900)
+    # COST: started first, so that the longest single-threaded tests are not the tail of a
+    # parallel ctest run on a machine without cost data (a fresh CI machine).
+    set_tests_properties(${t} PROPERTIES LABELS fuzz TIMEOUT 900 COST 1000)
   endforeach()
   if(TARGET fuzz_session)
     target_link_libraries(fuzz_session PRIVATE matrvo_frontend)
