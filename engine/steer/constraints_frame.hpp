@@ -76,6 +76,8 @@ struct StepFrame {
     std::vector<double> new_heading;
 
     std::size_t size() const { return slot.size(); }
+    // Bytes held by the arrays (capacities) and the grid.
+    std::size_t memory_bytes() const;
     // Sizes every array for the agents of `slot` and `kind` (each agent's world tuples laid out
     // by its kind) and forgets the neighbours of the last step.
     void lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent);

@@ -53,6 +53,10 @@ class LivenessLayer {
 
     // The status of a slot after the last update (default: nothing changed).
     const LivenessStatus& status(std::uint32_t slot) const;
+    std::size_t memory_bytes() const {
+        return memory_.capacity() * sizeof(Memory) + order_.capacity() * sizeof(std::uint32_t) +
+               key_.capacity() * sizeof(double);
+    }
 
   private:
     static constexpr int kSamples = 8;

@@ -37,6 +37,21 @@ std::size_t MinkowskiTable::memory_bytes() const {
            kinds_.capacity() * sizeof(Kind);
 }
 
+std::size_t MinkowskiTable::memory_bytes_of_shape(int shape) const {
+    const std::size_t n = kinds_.size();
+    const auto bins = static_cast<std::uint32_t>(bins_);
+    std::size_t bytes = 0;
+    for (std::size_t ka = 0; ka < n; ++ka) {
+        if (kinds_[ka].shape != shape) continue;
+        for (std::size_t kb = 0; kb < n; ++kb) {
+            const std::uint32_t e = pair_[ka * n + kb];
+            const std::size_t circles = offset_[e + bins] - offset_[e];
+            bytes += circles * (sizeof(Circle) + sizeof(Vec2)) + bins * sizeof(std::uint32_t);
+        }
+    }
+    return bytes;
+}
+
 std::span<const Circle> MinkowskiTable::entry_circles(int ka, int kb, int bin) const {
     const std::uint32_t e = entry_index(ka, kb, bin);
     return {circle_.data() + offset_[e], offset_[e + 1] - offset_[e]};

@@ -55,6 +55,9 @@ class MinkowskiTable {
 
     std::size_t entry_count() const { return offset_.size() - 1; }
     std::size_t memory_bytes() const;
+    // The entries whose agent A is a tuple of `shape` (their circles, normals and offsets): over
+    // every shape these sum to memory_bytes() less the kind and pair indexes.
+    std::size_t memory_bytes_of_shape(int shape) const;
 
     // Entry of (ka, kb, bin): circles of E_k in A's frame, without B's pivot translation.
     std::span<const Circle> entry_circles(int ka, int kb, int bin) const;

@@ -86,6 +86,16 @@ std::size_t KindTables::memory_bytes() const {
     return bytes;
 }
 
+std::size_t KindTables::memory_bytes_of_kind(std::uint32_t kind) const {
+    std::size_t bytes = 0;
+    if (kind < ervo_kinds_)
+        for (std::size_t b = 0; b < ervo_kinds_; ++b)
+            if (const auto& t = ervo_[kind * ervo_kinds_ + b]) bytes += t->memory_bytes();
+    if (tuples_ && kind < tuple_kinds_)
+        bytes += tuples_->memory_bytes_of_shape(static_cast<int>(kind));
+    return bytes;
+}
+
 // The tables of kinds already covered are moved into the larger square, not rebuilt.
 void KindTables::ensure_ervo(std::span<const ShapeKind> kinds) {
     const std::size_t n = kinds.size();

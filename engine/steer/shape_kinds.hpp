@@ -74,6 +74,9 @@ class KindTables {
     // matrvo-pre; shape ids are kind ids. Null before the first matrvo-pre step.
     const MinkowskiTable* tuples() const { return tuples_.get(); }
     std::size_t memory_bytes() const;
+    // The tables whose first (own) kind is `kind`: ERVO (kind, b) for every b, and matrvo-pre's
+    // entries with agent A of this kind.
+    std::size_t memory_bytes_of_kind(std::uint32_t kind) const;
 
   private:
     void ensure_ervo(std::span<const ShapeKind> kinds);

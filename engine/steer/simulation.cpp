@@ -487,6 +487,29 @@ const StepStats& Simulation::stats() const {
     return impl_->stats;
 }
 
+MemoryUse Simulation::memory_use() const {
+    const Impl& m = *impl_;
+    MemoryUse u;
+    u.agent_bytes = m.agents.slot_count() * sizeof(AgentSlot) + m.frame.memory_bytes() +
+                    m.live.memory_bytes() +
+                    m.live_in.capacity() * sizeof(LivenessLayer::AgentInput);
+    for (const WorkerScratch& w : m.scratch)
+        u.agent_bytes += w.line.neighbours.capacity() * sizeof(Neighbour) +
+                         w.line.lines.capacity() * sizeof(HalfPlane) +
+                         w.lp.projected.capacity() * sizeof(HalfPlane) +
+                         w.heading.turn_rates.capacity() * sizeof(double);
+    u.table_bytes = m.tables.memory_bytes();
+    u.kinds.resize(m.kinds.size());
+    for (std::uint32_t k = 0; k < m.kinds.size(); ++k) {
+        u.kinds[k].shape = m.kinds[k].model->name;
+        u.kinds[k].margin = m.kinds[k].margin;
+        u.kinds[k].table_bytes = m.tables.memory_bytes_of_kind(k);
+    }
+    for (std::uint32_t i = 0; i < m.agents.slot_count(); ++i)
+        if (m.agents.live(i)) ++u.kinds[m.agents[i].kind].agents;
+    return u;
+}
+
 std::vector<HalfPlane> Simulation::constraints(AgentId id, double dt) const {
     const Impl& m = *impl_;  // const all the way down: see Impl::constraints
     return m.constraints(id, dt);

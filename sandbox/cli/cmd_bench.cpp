@@ -87,6 +87,7 @@ struct Row {
     matrvo::Method method;
     int agents, threads, steps;
     double ms_per_step, us_per_agent_step, cpu_ms_per_step, neighbours, lines, infeasible;
+    matrvo::MemoryUse memory;  // after the timed steps
 };
 
 // CPU time of the whole process (all threads): on a shared, loaded machine wall time includes
@@ -144,9 +145,22 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
         rows.push_back(Row{scene, methods[k], n, threads, a.steps, 1e3 * seconds[k] / a.steps,
                            1e6 * seconds[k] / agent_steps, 1e3 * cpu[k] / a.steps,
                            neigh[k] / agent_steps, lines[k] / agent_steps,
-                           infeasible[k] / agent_steps});
+                           infeasible[k] / agent_steps, sims[k]->memory_use()});
     }
     return rows;
+}
+
+nlohmann::json memory_json(const matrvo::MemoryUse& m, int agents) {
+    nlohmann::json kinds = nlohmann::json::array();
+    for (const auto& k : m.kinds)
+        kinds.push_back({{"shape", k.shape},
+                         {"margin", k.margin},
+                         {"agents", k.agents},
+                         {"table_bytes", k.table_bytes}});
+    return {{"agent_bytes", m.agent_bytes},
+            {"bytes_per_agent", agents > 0 ? static_cast<double>(m.agent_bytes) / agents : 0.0},
+            {"table_bytes", m.table_bytes},
+            {"kinds", kinds}};
 }
 
 void write_plot(matrvo::cli::plot::PlotFile& file, const std::vector<Row>& rows, int steps) {
@@ -195,10 +209,13 @@ int bench(const BenchArgs& a) {
                     for (const Row& x : r)
                         std::printf(
                             "%-8s %-10s %7d agents %2d thr  %9.3f ms/step  %7.3f us/agent-step"
-                            "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible\n",
+                            "  (cpu %9.3f ms/step)  %5.1f nbrs  %6.1f lines  %5.3f infeasible"
+                            "  %6.0f B/agent  %8.1f KiB tables\n",
                             x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
                             x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
-                            x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible);
+                            x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible,
+                            static_cast<double>(x.memory.agent_bytes) / x.agents,
+                            static_cast<double>(x.memory.table_bytes) / 1024.0);
                     std::fflush(stdout);
                 }
             }
@@ -217,7 +234,8 @@ int bench(const BenchArgs& a) {
                                    {"cpu_ms_per_step", x.cpu_ms_per_step},
                                    {"neighbours_per_agent", x.neighbours},
                                    {"lines_per_agent", x.lines},
-                                   {"infeasible_ratio", x.infeasible}});
+                                   {"infeasible_ratio", x.infeasible},
+                                   {"memory", memory_json(x.memory, x.agents)}});
         out["shapes"] = nlohmann::json::array();
         for (const auto& s : shapes)
             out["shapes"].push_back({{"name", s->name}, {"tuples", s->ctmat.tuples.size()}});

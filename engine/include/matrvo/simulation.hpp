@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "matrvo/agent_def.hpp"
@@ -47,6 +48,21 @@ struct StepStats {
     std::size_t half_planes = 0;      // agent + obstacle lines handed to the LP
     std::size_t shortened = 0;        // agents infeasible at the full horizon (horizon_backoff)
     std::size_t infeasible = 0;       // agents that needed the least-penetration fallback
+};
+
+// Memory a simulation holds (bytes; capacities of its arrays, so what was allocated, not what the
+// last step used). Reported by `sandbox bench --json` (docs/performance.md).
+struct MemoryUse {
+    std::size_t agent_bytes = 0;  // per-agent state and the per-step frame, grid and scratch
+    std::size_t table_bytes = 0;  // the precomputed tables (= Simulation::table_memory_bytes())
+    // One per shape kind (a shape with its steering margin), in order of first use.
+    struct Kind {
+        std::string shape;            // ShapeModel::name
+        double margin = 0.0;          // steering margin of the kind's tuples
+        std::size_t agents = 0;       // live agents of this kind
+        std::size_t table_bytes = 0;  // table entries whose first (own) kind is this one
+    };
+    std::vector<Kind> kinds;
 };
 
 class Simulation {
@@ -117,6 +133,8 @@ class Simulation {
     double time() const;  // sum of the dt passed to integrate
     // Memory of the precomputed tables built so far (ERVO ellipse sums, matrvo-pre tuple sums).
     std::size_t table_memory_bytes() const;
+    // What the simulation holds: per-agent state and step buffers, and the tables per kind.
+    MemoryUse memory_use() const;
     const StepStats& stats() const;
 
     // The velocity constraints that agent `id` would receive now (obstacle lines first, then
