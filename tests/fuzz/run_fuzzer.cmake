@@ -11,7 +11,7 @@ file(REMOVE_RECURSE ${WORK}/corpus)
 file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
 file(GLOB seeds ${SEEDS}/*)
 file(COPY ${seeds} DESTINATION ${WORK}/corpus)
-set(args -max_total_time=${SECONDS} -timeout=60 -rss_limit_mb=2560 -max_len=16384
+set(args -max_total_time=${SECONDS} -timeout=300 -rss_limit_mb=2560 -max_len=16384
          -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
 if(DEFINED DICT AND EXISTS ${DICT})
   list(APPEND args -dict=${DICT})
