@@ -7,8 +7,10 @@ namespace matrvo {
 
 namespace {
 // Enough cells to keep a few items per cell, few enough that a sparse scene does not allocate a
-// huge empty grid.
-constexpr double kItemsPerCell = 1.0;  // measured best of 1, 2, 4 (bench_kernels BM_NeighbourGrid)
+// huge empty grid. One item per cell: measured best overall of 0.5, 1, 2 and 4 for the row-by-row
+// query (bench_kernels BM_NeighbourGrid and a lattice of mixed radii; 2 and 4 win only on a random
+// crowd).
+constexpr double kItemsPerCell = 1.0;
 constexpr std::size_t kMaxCellsPerItem = 4;
 }  // namespace
 
@@ -46,6 +48,9 @@ void NeighbourGrid::build(std::span<const Vec2> centres, std::span<const double>
         cell_size *= 1.5;
     cell_ = cell_size;
     inv_cell_ = 1.0 / cell_size;
+    // Cell assignment and the row/column bounds of query() are computed relative to the box, each
+    // with a rounding error of a few ulps of w + h + cell; 1e-12 of it covers that many times.
+    margin_ = 1e-12 * (w + h + cell_size);
     min_x_ = min_x;
     min_y_ = min_y;
     nx_ = static_cast<int>(std::floor(w * inv_cell_)) + 1;
@@ -81,15 +86,24 @@ void NeighbourGrid::build(std::span<const Vec2> centres, std::span<const double>
     cell_start_[0] = 0;
 }
 
-bool NeighbourGrid::less(const Neighbour& a, const Neighbour& b) const {
-    if (a.gap != b.gap) return a.gap < b.gap;
-    if (x_[a.index] != x_[b.index]) return x_[a.index] < x_[b.index];
-    if (y_[a.index] != y_[b.index]) return y_[a.index] < y_[b.index];
-    return a.index < b.index;
-}
+namespace {
 
-// Keeps out[0..count) sorted and at most out.size() long (insertion: k is small, ~10).
-void NeighbourGrid::insert(std::span<Neighbour> out, std::size_t& count, const Neighbour& n) const {
+// The order of the neighbours (header): gap, centre x, centre y, input index.
+struct Order {
+    const double* x;
+    const double* y;
+    bool operator()(const Neighbour& a, const Neighbour& b) const {
+        if (a.gap != b.gap) return a.gap < b.gap;
+        if (x[a.index] != x[b.index]) return x[a.index] < x[b.index];
+        if (y[a.index] != y[b.index]) return y[a.index] < y[b.index];
+        return a.index < b.index;
+    }
+};
+
+// Keeps out[0..count) sorted and at most out.size() long (insertion: k is small, ~10). A
+// file-local function, so that it is inlined (the library is built position independent, where a
+// member function with external linkage stays an out-of-line call).
+inline void insert(std::span<Neighbour> out, std::size_t& count, const Neighbour& n, Order less) {
     const std::size_t cap = out.size();
     if (count == cap && !less(n, out[cap - 1])) return;
     std::size_t pos = count < cap ? count++ : cap - 1;
@@ -100,42 +114,103 @@ void NeighbourGrid::insert(std::span<Neighbour> out, std::size_t& count, const N
     out[pos] = n;
 }
 
+}  // namespace
+
 std::size_t NeighbourGrid::query(std::uint32_t self, double range, std::span<Neighbour> out) const {
     if (out.empty() || x_.empty()) return 0;
+    const std::size_t cap = out.size();
+    const Order less{x_.data(), y_.data()};
     const double qx = x_[self], qy = y_[self], qr = r_[self];
-    const int cx = std::clamp(static_cast<int>((qx - min_x_) * inv_cell_), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>((qy - min_y_) * inv_cell_), 0, ny_ - 1);
-    const int max_ring = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy});
+    // The query relative to the box, as build() placed the items.
+    const double px = qx - min_x_, py = qy - min_y_;
+    const int cx = std::clamp(static_cast<int>(px * inv_cell_), 0, nx_ - 1);
+    const int cy = std::clamp(static_cast<int>(py * inv_cell_), 0, ny_ - 1);
     std::size_t count = 0;
-    for (int d = 0; d <= max_ring; ++d) {
-        // Every centre in ring d is at least (d - 1) cells away from the query point.
-        const double min_gap = (d - 1) * cell_ - qr - r_max_;
-        if (d > 0 && min_gap >= range) break;
-        if (count == out.size() && min_gap > out[count - 1].gap) break;
-        const int y0 = std::max(cy - d, 0), y1 = std::min(cy + d, ny_ - 1);
-        for (int y = y0; y <= y1; ++y) {
-            const bool edge_row = (y == cy - d || y == cy + d);
-            const int step = edge_row ? 1 : 2 * d;  // d > 0 on inner rows
-            for (int x = cx - d; x <= cx + d; x += step) {
-                if (x < 0 || x >= nx_) continue;
-                const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
-                // Candidates farther than the current limit are rejected on the squared centre
-                // distance, without a square root: gap <= limit <=> d <= limit + qr + r. The slack
-                // keeps rounding from rejecting an exact tie, which insert() decides exactly.
-                const double limit =
-                    count == out.size() ? std::min(range, out[count - 1].gap) : range;
-                for (std::uint32_t s = cell_start_[c], e = cell_start_[c + 1]; s < e; ++s) {
-                    const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
-                    const double d2 = dx * dx + dy * dy;
-                    const double reach = (limit + qr + sorted_r_[s]) * (1.0 + 1e-12) + 1e-12;
-                    if (reach < 0 || d2 > reach * reach) continue;
-                    const std::uint32_t id = sorted_id_[s];
-                    if (id == self) continue;
-                    const double gap = std::sqrt(d2) - qr - sorted_r_[s];
-                    if (gap >= range) continue;
-                    insert(out, count, Neighbour{gap, id});
-                }
-            }
+    // Items with gap > limit cannot enter (a tie can, by the order): range until out is full, then
+    // the k-th gap. An item passes the candidate test below only if its centre distance is within
+    // (limit + qr + r) * (1 + 1e-12) + 1e-12; `reach` is that bound for the largest radius, plus
+    // the slack of the cell geometry, so rows, cells and items beyond it are skipped only when
+    // none of their items could pass. Both are updated on insertion only.
+    double limit = range;
+    double lq = limit + qr;
+    const auto reach_of = [&](double lim) {
+        return (lim + qr + r_max_) * (1.0 + 1e-12) + 1e-12 + margin_;
+    };
+    double reach = reach_of(limit);
+    double reach2 = reach * reach;
+    if (reach < 0) return 0;  // range below -(qr + r_max): nothing can be that close
+    // Scans the items of cells [x0, x1] of row y, which are contiguous in the sorted arrays (one
+    // loop per row, not per cell); false when no further item can enter.
+    const auto scan_cells = [&](int y, int x0, int x1) {
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_);
+        for (std::uint32_t s = cell_start_[row + x0], e = cell_start_[row + x1 + 1]; s < e; ++s) {
+            const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 > reach2) continue;  // cheap first cut, before the radius is loaded
+            // gap <= limit <=> d <= limit + qr + r, on the squared centre distance, without a
+            // square root. The slack keeps rounding from rejecting an exact tie, which insert()
+            // decides exactly.
+            const double r = sorted_r_[s];
+            const double reach_s = (lq + r) * (1.0 + 1e-12) + 1e-12;
+            if (reach_s < 0 || d2 > reach_s * reach_s) continue;
+            const std::uint32_t id = sorted_id_[s];
+            if (id == self) continue;
+            const double gap = std::sqrt(d2) - qr - r;
+            if (gap >= range) continue;
+            insert(out, count, Neighbour{gap, id}, less);
+            // Unconditional rather than only when the k-th gap moved: a select, no branch.
+            limit = count == cap ? out[cap - 1].gap : range;
+            lq = limit + qr;
+            reach = reach_of(limit);
+            if (reach < 0) return false;
+            reach2 = reach * reach;
+        }
+        return true;
+    };
+    // The 3 x 3 cells around the query first: they hold the nearest items, so that out fills with
+    // them and the limit is tight before the outer cells are scanned (fewer insertions that a
+    // nearer item evicts later).
+    const int bx0 = std::max(cx - 1, 0), bx1 = std::min(cx + 1, nx_ - 1);
+    const int by0 = std::max(cy - 1, 0), by1 = std::min(cy + 1, ny_ - 1);
+    if (!scan_cells(cy, bx0, bx1)) return count;
+    if (cy + 1 <= by1 && !scan_cells(cy + 1, bx0, bx1)) return count;
+    if (cy - 1 >= by0 && !scan_cells(cy - 1, bx0, bx1)) return count;
+    // Then row y, dy away from the query, over the columns within reach: exactly the cells whose
+    // rectangle comes within reach, leaving out the block above.
+    const auto scan_row = [&](int y, double dy) {
+        const double hw = std::sqrt(std::max(reach2 - dy * dy, 0.0));
+        // Clamped before the conversion, which is undefined outside int's range (range may be
+        // huge); 0 and nx - 1 first, so that a NaN range gives the whole row, not a NaN.
+        const int x0 = static_cast<int>(std::max(0.0, (px - hw) * inv_cell_));
+        const int x1 = static_cast<int>(std::min(nx_ - 1.0, (px + hw) * inv_cell_));
+        if (y < by0 || y > by1) return scan_cells(y, x0, x1);
+        if (x0 < bx0 && !scan_cells(y, x0, bx0 - 1)) return false;
+        if (x1 > bx1 && !scan_cells(y, bx1 + 1, x1)) return false;
+        return true;
+    };
+    // Rows outward from the query's, alternately above and below, so that nearer items come first.
+    // A side ends at its first row beyond reach: reach only shrinks, and the rows farther out are
+    // farther away. The distance of a row is to its near edge, so the query's offset in its cell
+    // counts; the outermost rows and columns extend beyond their edges only by rounding, which
+    // margin_ covers.
+    if (!scan_row(cy, 0.0)) return count;
+    bool up = true, down = true;
+    for (int d = 1; up || down; ++d) {
+        if (up) {
+            const int y = cy + d;
+            const double dy = std::max(y * cell_ - py, 0.0);
+            if (y >= ny_ || dy > reach)
+                up = false;
+            else if (!scan_row(y, dy))
+                return count;
+        }
+        if (down) {
+            const int y = cy - d;
+            const double dy = std::max(py - (y + 1) * cell_, 0.0);
+            if (y < 0 || dy > reach)
+                down = false;
+            else if (!scan_row(y, dy))
+                return count;
         }
     }
     return count;
@@ -149,7 +224,7 @@ std::size_t NeighbourGrid::query_brute_force(std::uint32_t self, double range,
         if (i == self) continue;
         const double dx = x_[i] - x_[self], dy = y_[i] - y_[self];
         const double gap = std::sqrt(dx * dx + dy * dy) - r_[self] - r_[i];
-        if (gap < range) insert(out, count, Neighbour{gap, i});
+        if (gap < range) insert(out, count, Neighbour{gap, i}, Order{x_.data(), y_.data()});
     }
     return count;
 }

@@ -1,9 +1,10 @@
 #pragma once
 // Neighbour search for the steering step: a uniform grid over the agents' bounding discs, rebuilt
 // every step by a counting sort (O(N), no allocation once grown), queried for the k nearest
-// neighbours by ring expansion with early exit (docs/simulation.md says why a grid and not a
-// k-d tree). Distances are measured between bounding discs, surface to surface ("gap"), so that
-// a long bus sees its neighbours by its extent, not by its centre.
+// neighbours row by row outward from the query, each row over the cells still within reach of the
+// current k-th gap (docs/simulation.md says why a grid and not a k-d tree). Distances are measured
+// between bounding discs, surface to surface ("gap"), so that a long bus sees its neighbours by its
+// extent, not by its centre.
 //
 // Ordering is total and geometric: (gap, centre x, centre y, input index), so the chosen
 // neighbours and their order do not depend on the order of the input, except for agents whose
@@ -37,9 +38,6 @@ class NeighbourGrid {
     double cell_size() const { return cell_; }
 
   private:
-    bool less(const Neighbour& a, const Neighbour& b) const;
-    void insert(std::span<Neighbour> out, std::size_t& count, const Neighbour& n) const;
-
     // Input copies (indexed by input index).
     std::vector<double> x_, y_, r_;
     // Items sorted by cell: CSR layout, with coordinates copied for locality.
@@ -48,6 +46,9 @@ class NeighbourGrid {
     std::vector<double> sorted_x_, sorted_y_, sorted_r_;
     std::vector<std::uint32_t> cell_of_;
     double min_x_ = 0, min_y_ = 0, cell_ = 1, inv_cell_ = 1, r_max_ = 0;
+    // Absolute slack on the cell geometry: an item's cell and the query's position relative to
+    // the grid are rounded, so a cell may hold a centre a few ulps (of the box size) outside it.
+    double margin_ = 0;
     int nx_ = 1, ny_ = 1;
 };
 

@@ -2,6 +2,7 @@
 // varying density, radii and range, including duplicates and clusters.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -102,6 +103,41 @@ TEST(NeighbourGrid, SparseFarApartScene) {
     NeighbourGrid grid;
     grid.build(s.centres, s.radii);
     expect_same_as_brute_force(grid, s.centres.size(), 2.0, 10);
+}
+
+TEST(NeighbourGrid, ExactTiesOnCellEdgesFarFromTheOriginAndDegenerateQueries) {
+    // The query skips whole rows and cells by their distance to the query point: a unit lattice
+    // puts centres exactly on cell edges (cell 1) and many gaps exactly equal, so that ties fall
+    // on the skip bound and k cuts tie groups; a far offset makes the cell geometry round.
+    for (const double offset : {0.0, 1e6, 1e7 + 0.1}) {
+        Scene s;
+        for (int i = 0; i < 144; ++i) {
+            s.centres.emplace_back(offset + i % 12, offset / 3 + i / 12);
+            s.radii.push_back(0.5);
+        }
+        for (const double cell : {0.0, 0.5, 1.0, 2.0}) {
+            NeighbourGrid grid;
+            grid.build(s.centres, s.radii, cell);
+            // 0 and 1 are gaps of the lattice (strict: excluded), sqrt(2) - 1 nearly so.
+            for (const double range : {0.0, 0.5, 1.0, std::sqrt(2.0) - 1.0, 2.0, 1e9})
+                for (std::size_t k = 1; k <= 12; ++k)
+                    expect_same_as_brute_force(grid, s.centres.size(), range, k);
+        }
+    }
+    NeighbourGrid one;
+    const std::vector<Vec2> centre{Vec2(3, 4)};
+    const std::vector<double> radius{0.5};
+    one.build(centre, radius);
+    std::vector<Neighbour> out(3);
+    EXPECT_EQ(one.query(0, 10.0, out), 0u);
+    NeighbourGrid two;
+    const std::vector<Vec2> centres{Vec2(0, 0), Vec2(0, 0.5)};
+    const std::vector<double> radii{0.5, 0.5};
+    two.build(centres, radii);
+    // Overlapping discs, gap -0.5: a negative range still finds them, strictly.
+    EXPECT_EQ(two.query(0, -0.4, out), 1u);
+    EXPECT_EQ(two.query(0, -0.5, out), 0u);
+    EXPECT_EQ(two.query(0, -2.0, out), 0u);  // below -(r_a + r_b): nothing can be that close
 }
 
 }  // namespace
