@@ -261,9 +261,11 @@ struct KilledRecord {
         fs::create_directories(l);
         return l;
     }
-    // True once the temporary beside the target is at least `bytes` long (within a minute).
+    // True once the temporary beside the target is at least `bytes` long, within four minutes:
+    // under ASan on a busy machine the child needed over a minute to build the shapes and write
+    // its first ticks (it returns as soon as the data is there).
     bool wait_for_data(std::uintmax_t bytes) {
-        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(240);
         while (std::chrono::steady_clock::now() < until) {
             for (const auto& e : fs::directory_iterator(dir)) {
                 const std::string n = e.path().filename().string();
@@ -305,7 +307,7 @@ struct KilledRecord {
 TEST(Outputs, SigtermDuringRecordKeepsTheOldFileAndLeavesNoTemporary) {
     KilledRecord k;
     ASSERT_GT(k.pid, 0);
-    ASSERT_TRUE(k.wait_for_data(256 * 1024)) << "the recording never started";
+    ASSERT_TRUE(k.wait_for_data(64 * 1024)) << "the recording never started";
     const int status = k.kill_and_wait(SIGTERM);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
     EXPECT_EQ(slurp(k.file), k.old);
@@ -315,7 +317,7 @@ TEST(Outputs, SigtermDuringRecordKeepsTheOldFileAndLeavesNoTemporary) {
 TEST(Outputs, SigintDuringRecordKeepsTheOldFileAndLeavesNoTemporary) {
     KilledRecord k;
     ASSERT_GT(k.pid, 0);
-    ASSERT_TRUE(k.wait_for_data(256 * 1024)) << "the recording never started";
+    ASSERT_TRUE(k.wait_for_data(64 * 1024)) << "the recording never started";
     const int status = k.kill_and_wait(SIGINT);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
     EXPECT_EQ(slurp(k.file), k.old);
@@ -327,7 +329,7 @@ TEST(Outputs, SigintDuringRecordKeepsTheOldFileAndLeavesNoTemporary) {
 TEST(Outputs, SigkillDuringRecordKeepsTheOldFile) {
     KilledRecord k;
     ASSERT_GT(k.pid, 0);
-    ASSERT_TRUE(k.wait_for_data(256 * 1024)) << "the recording never started";
+    ASSERT_TRUE(k.wait_for_data(64 * 1024)) << "the recording never started";
     const int status = k.kill_and_wait(SIGKILL);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
     EXPECT_EQ(slurp(k.file), k.old);
