@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "geometry/held_bytes.hpp"
 #include "matrvo/shape_model.hpp"
 #include "matrvo/types.hpp"
 
@@ -39,7 +40,7 @@ class WidthTable {
     double min_width() const { return min_; }
     double max_width() const { return max_; }
     std::span<const WidthPiece> pieces() const { return pieces_; }
-    std::size_t memory_bytes() const { return pieces_.capacity() * sizeof(WidthPiece); }
+    std::size_t memory_bytes() const { return held_bytes(pieces_); }
 
     // The rotation delta in (-pi/2, pi/2] of smallest magnitude such that
     // width(psi - delta) <= clearance; 0 when the current width fits; nullopt when no rotation

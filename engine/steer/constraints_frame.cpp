@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/held_bytes.hpp"
+
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
@@ -40,19 +42,11 @@ void StepFrame::lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours
     neigh_count.assign(n, 0);
 }
 
-namespace {
-template <typename T>
-std::size_t held(const std::vector<T>& v) {
-    return v.capacity() * sizeof(T);
-}
-}  // namespace
-
 std::size_t StepFrame::memory_bytes() const {
-    return held(slot) + held(kind) + held(pos) + held(vel) + held(pref) + held(heading) + held(cs) +
-           held(sn) + held(max_speed) + held(speed_bound) + held(responsibility) + held(turn_rate) +
-           held(bound) + held(bound_c) + held(bound_r) + held(tuple_begin) + held(t0) + held(t1) +
-           held(tbound) + held(thull) + held(neigh) + held(neigh_count) + held(new_vel) +
-           held(new_heading);
+    return held_bytes(slot, kind, pos, vel, pref, heading, cs, sn, max_speed, speed_bound,
+                      responsibility, turn_rate, bound, bound_c, bound_r, tuple_begin, t0, t1,
+                      tbound, thull, neigh, neigh_count, new_vel, new_heading) +
+           grid.memory_bytes();
 }
 
 void StepFrame::place(std::size_t i, const ShapeKind& k, const AgentState& s) {

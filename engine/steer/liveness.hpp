@@ -23,6 +23,7 @@
 #include <span>
 #include <vector>
 
+#include "geometry/held_bytes.hpp"
 #include "matrvo/half_plane.hpp"
 #include "matrvo/liveness_params.hpp"
 #include "matrvo/types.hpp"
@@ -53,10 +54,7 @@ class LivenessLayer {
 
     // The status of a slot after the last update (default: nothing changed).
     const LivenessStatus& status(std::uint32_t slot) const;
-    std::size_t memory_bytes() const {
-        return memory_.capacity() * sizeof(Memory) + order_.capacity() * sizeof(std::uint32_t) +
-               key_.capacity() * sizeof(double);
-    }
+    std::size_t memory_bytes() const { return held_bytes(memory_, order_, key_); }
 
   private:
     static constexpr int kSamples = 8;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/held_bytes.hpp"
 #include "geometry/swept_tuple.hpp"
 
 namespace matrvo {
@@ -32,9 +33,7 @@ int MinkowskiTable::bin_of(double rel) const {
 }
 
 std::size_t MinkowskiTable::memory_bytes() const {
-    return offset_.capacity() * sizeof(std::uint32_t) + circle_.capacity() * sizeof(Circle) +
-           normal_.capacity() * sizeof(Vec2) + pair_.capacity() * sizeof(std::uint32_t) +
-           kinds_.capacity() * sizeof(Kind);
+    return held_bytes(offset_, circle_, normal_, pair_, kinds_);
 }
 
 std::size_t MinkowskiTable::memory_bytes_of_shape(int shape) const {

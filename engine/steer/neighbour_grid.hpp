@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "geometry/held_bytes.hpp"
 #include "matrvo/types.hpp"
 
 namespace matrvo {
@@ -36,6 +37,11 @@ class NeighbourGrid {
 
     std::size_t size() const { return x_.size(); }
     double cell_size() const { return cell_; }
+    // Bytes the grid's arrays hold.
+    std::size_t memory_bytes() const {
+        return held_bytes(x_, y_, r_, cell_start_, sorted_id_, sorted_x_, sorted_y_, sorted_r_,
+                          cell_of_);
+    }
 
   private:
     // Input copies (indexed by input index).

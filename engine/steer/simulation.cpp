@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/held_bytes.hpp"
 #include "steer/constraint_lines.hpp"
 #include "steer/constraints_frame.hpp"
 #include "steer/goal_velocity.hpp"
@@ -491,13 +492,10 @@ MemoryUse Simulation::memory_use() const {
     const Impl& m = *impl_;
     MemoryUse u;
     u.agent_bytes = m.agents.slot_count() * sizeof(AgentSlot) + m.frame.memory_bytes() +
-                    m.live.memory_bytes() +
-                    m.live_in.capacity() * sizeof(LivenessLayer::AgentInput);
+                    m.live.memory_bytes() + held_bytes(m.live_in);
     for (const WorkerScratch& w : m.scratch)
-        u.agent_bytes += w.line.neighbours.capacity() * sizeof(Neighbour) +
-                         w.line.lines.capacity() * sizeof(HalfPlane) +
-                         w.lp.projected.capacity() * sizeof(HalfPlane) +
-                         w.heading.turn_rates.capacity() * sizeof(double);
+        u.agent_bytes +=
+            held_bytes(w.line.neighbours, w.line.lines, w.lp.projected, w.heading.turn_rates);
     u.table_bytes = m.tables.memory_bytes();
     u.kinds.resize(m.kinds.size());
     for (std::uint32_t k = 0; k < m.kinds.size(); ++k) {
