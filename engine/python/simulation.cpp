@@ -108,6 +108,7 @@ void bind_params(py::module_& m) {
         .def_readwrite("max_turn", &LivenessParams::max_turn)
         .def_readwrite("priority_gain", &LivenessParams::priority_gain)
         .def_readwrite("park_gain", &LivenessParams::park_gain)
+        .def_readwrite("retreat_weight", &LivenessParams::retreat_weight)
         .def_readwrite("free_tolerance", &LivenessParams::free_tolerance)
         .def_readwrite("near_goal", &LivenessParams::near_goal)
         .def_readwrite("seed", &LivenessParams::seed);

@@ -444,6 +444,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
                          "liveness_max_turn",
                          "liveness_priority_gain",
                          "liveness_park_gain",
+                         "liveness_retreat_weight",
                          "liveness_free_tolerance",
                          "liveness_near_goal"});
         using namespace limits;
@@ -478,6 +479,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         l.priority_gain =
             r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
         l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
+        l.retreat_weight = r.positive(p, "liveness_retreat_weight", "/params", l.retreat_weight,
+                                      1.0, "(a factor)");
         l.free_tolerance =
             r.at_least(p, "liveness_free_tolerance", "/params", 0.0, 1.0, l.free_tolerance);
         l.near_goal = r.at_least(p, "liveness_near_goal", "/params", 0.0, 100.0, l.near_goal);
@@ -559,6 +562,7 @@ std::string scenario_to_json(const Scenario& s) {
                    {"liveness_max_turn", s.params.liveness.max_turn},
                    {"liveness_priority_gain", s.params.liveness.priority_gain},
                    {"liveness_park_gain", s.params.liveness.park_gain},
+                   {"liveness_retreat_weight", s.params.liveness.retreat_weight},
                    {"liveness_free_tolerance", s.params.liveness.free_tolerance},
                    {"liveness_near_goal", s.params.liveness.near_goal}};
     if (s.max_tuples > 0) j["params"]["max_tuples"] = s.max_tuples;

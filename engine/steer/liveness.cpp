@@ -18,6 +18,8 @@ void check_liveness_params(const LivenessParams& p) {
          "max_turn must be in [0, 3] rad");
     need(std::isfinite(p.priority_gain) && p.priority_gain >= 1, "priority_gain must be >= 1");
     need(std::isfinite(p.park_gain) && p.park_gain >= 1, "park_gain must be >= 1");
+    need(std::isfinite(p.retreat_weight) && p.retreat_weight > 0 && p.retreat_weight <= 1,
+         "retreat_weight must be in (0, 1]");
     need(std::isfinite(p.free_tolerance) && p.free_tolerance >= 0 && p.free_tolerance <= 1,
          "free_tolerance must be in [0, 1]");
     need(std::isfinite(p.near_goal) && p.near_goal >= 0 && p.near_goal <= 100,
@@ -83,7 +85,10 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         st.parked = !in.has_goal || in.at_goal;
         // Progress measured against the current goal, so that a new waypoint is no jump.
         const double progress = (in.goal - oldest).norm() - in.remaining;
-        st.stalled = !st.parked && !in.free && m.count == kSamples && progress < p.stall_distance;
+        const bool held = !st.parked && !in.free && m.count == kSamples;
+        st.stalled = held && progress < p.stall_distance;
+        // Pushed back: it lost ground to its goal over the window while held back.
+        st.retreating = held && progress < -p.stall_distance;
         st.stall_time = st.stalled ? st.stall_time + dt : std::max(0.0, st.stall_time - dt);
         if (st.parked) st.stall_time = 0.0;
         // No wind-up: the stall time stops growing once the turn is at max_turn, so that the
@@ -93,20 +98,21 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         st.turn = std::min(p.max_turn, rate * st.stall_time);
         const double near = p.near_goal * in.size;
         if (in.remaining < near) st.turn *= in.remaining / near;
-        st.weight = st.parked ? p.park_gain : 1.0;
+        st.weight = st.parked ? p.park_gain : st.retreating ? p.retreat_weight : 1.0;
         if (st.stall_time > 0.0) {
             order_.push_back(in.slot);
             key_[in.slot] = in.remaining;
         }
     }
     // Priorities among the stalled: nearest its goal first (ties by slot); the last takes
-    // priority_gain times its weight, the ones between are spread evenly.
+    // priority_gain times its weight, the ones between are spread evenly (a factor on top of
+    // the retreat weight).
     std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
         return key_[a] != key_[b] ? key_[a] < key_[b] : a < b;
     });
     const std::size_t s = order_.size();
     for (std::size_t r = 0; r < s && s > 1; ++r)
-        memory_[order_[r]].status.weight =
+        memory_[order_[r]].status.weight *=
             1.0 + (p.priority_gain - 1.0) * static_cast<double>(r) / static_cast<double>(s - 1);
 }
 

@@ -187,6 +187,8 @@ void Editor::panel_steering_params(const Scenario& s) {
          [](SimParams& q, double v) { q.liveness.priority_gain = v; });
     real("park gain", l.park_gain, 1.f, 10.f, "%.1f",
          [](SimParams& q, double v) { q.liveness.park_gain = v; });
+    real("retreat weight", l.retreat_weight, 0.05f, 1.f, "%.2f",
+         [](SimParams& q, double v) { q.liveness.retreat_weight = v; });
     real("free tolerance", l.free_tolerance, 0.f, 1.f, "%.2f",
          [](SimParams& q, double v) { q.liveness.free_tolerance = v; });
     real("near goal (radii)", l.near_goal, 0.f, 20.f, "%.1f",

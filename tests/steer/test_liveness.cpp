@@ -88,6 +88,7 @@ TEST(Liveness, HalfPlanesAreThoseOfTheEffectiveWeights) {
     SimParams p = params_with(Method::matrvo, true);
     p.liveness.priority_gain = 4.0;  // the weights are opt-in (1 by default)
     p.liveness.park_gain = 20.0;
+    p.liveness.retreat_weight = 0.5;
     Simulation sim(p);
     const auto ids = add_ring(sim, "sedan", 6, 8.0);
     bool weighted = false;
@@ -287,6 +288,57 @@ TEST(Liveness, TheTurnShrinksBesideTheGoal) {
     EXPECT_EQ(turn_at(2.0), far);  // at near_goal x size exactly, the full turn
 }
 
+// Pushed back: an agent held back and carried away from its goal at 0.2 m/s loses 0.7 m over the
+// window (the oldest of the 8 samples, taken every 5 ticks, is 3.5 s old), more than
+// stall_distance (0.3 m), so it is retreating and takes retreat_weight as its weight; it is also
+// stalled (it made no progress). Drifting back at 0.05 m/s (0.175 m lost) it is stalled only,
+// weight 1; carried away while free (its own preference), neither. Once the window shows the loss,
+// the weight holds until the drift stops.
+TEST(Liveness, PushedBackItTakesTheSmallerShare) {
+    LivenessParams p;
+    EXPECT_EQ(p.retreat_weight, 1.0);  // opt-in
+    p.retreat_weight = 0.5;
+    struct Case {
+        double speed;
+        bool free, retreating, stalled;
+    };
+    for (const Case c : {Case{0.2, false, true, true}, Case{0.05, false, false, true},
+                         Case{0.2, true, false, false}}) {
+        LivenessLayer layer;
+        layer.reset_slot(0);
+        LivenessLayer::AgentInput in;
+        in.has_goal = true;
+        in.goal = Vec2(10, 0);
+        in.free = c.free;
+        bool retreating_early = false;
+        for (int t = 0; t < 60; ++t) {
+            in.pos = Vec2(-c.speed * kDt * t, 0);
+            in.remaining = (in.goal - in.pos).norm();
+            layer.update(p, std::span(&in, 1), kDt);
+            if (t < 35) retreating_early = retreating_early || layer.status(0).retreating;
+        }
+        const LivenessStatus& st = layer.status(0);
+        EXPECT_FALSE(retreating_early);  // the window is not full before the 8th sample
+        EXPECT_EQ(st.retreating, c.retreating) << c.speed << " free " << c.free;
+        EXPECT_EQ(st.stalled, c.stalled) << c.speed << " free " << c.free;
+        EXPECT_EQ(st.weight, c.retreating ? p.retreat_weight : 1.0);
+    }
+    // With retreat_weight 1 (the default) the pushed-back agent keeps its weight.
+    p.retreat_weight = 1.0;
+    LivenessLayer layer;
+    layer.reset_slot(0);
+    LivenessLayer::AgentInput in;
+    in.has_goal = true;
+    in.goal = Vec2(10, 0);
+    for (int t = 0; t < 60; ++t) {
+        in.pos = Vec2(-0.02 * t, 0);
+        in.remaining = (in.goal - in.pos).norm();
+        layer.update(p, std::span(&in, 1), kDt);
+    }
+    EXPECT_TRUE(layer.status(0).retreating);
+    EXPECT_EQ(layer.status(0).weight, 1.0);
+}
+
 TEST(Liveness, InvalidParametersThrow) {
     SimParams p;
     p.liveness.window = 0.0;
@@ -300,6 +352,11 @@ TEST(Liveness, InvalidParametersThrow) {
     p = SimParams{};
     p.liveness.near_goal = -1.0;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    for (double w : {0.0, -0.5, 1.5, std::nan("")}) {
+        p = SimParams{};
+        p.liveness.retreat_weight = w;
+        EXPECT_THROW(Simulation{p}, std::invalid_argument) << w;
+    }
 }
 
 }  // namespace

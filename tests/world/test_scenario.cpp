@@ -106,6 +106,10 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
     expect_error(with_agents(kAgent0, R"("method": "rvo3", )"), "/method", "unknown method 'rvo3'");
     expect_error(with_agents(kAgent0, R"("params": {"tua": 2}, )"), "/params/tua", "unknown field");
     expect_error(with_agents(kAgent0, R"("params": {"tau": -1}, )"), "/params/tau", "must be > 0");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_retreat_weight": 0}, )"),
+                 "/params/liveness_retreat_weight", "must be > 0");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_retreat_weight": 1.5}, )"),
+                 "/params/liveness_retreat_weight", "out of range");
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "max_speed": 0})"),
                  "/agents/0/max_speed", "must be > 0");
     expect_error(with_agents(R"({"shape": "sedan", "position": [0, 0], "heading_policy": "x"})"),
@@ -168,7 +172,8 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
 TEST(Scenario, LivenessParamsRoundTrip) {
     const std::string body = with_agents(
         kAgent0, R"("params": {"liveness": false, "liveness_window": 2, "liveness_park_gain": 5,
-            "liveness_near_goal": 0, "liveness_free_tolerance": 0.25}, )");
+            "liveness_near_goal": 0, "liveness_free_tolerance": 0.25,
+            "liveness_retreat_weight": 0.75}, )");
     const LoadedScenario sc = load_scenario(write("live.json", body), kShapes);
     EXPECT_TRUE(LivenessParams{}.enabled);  // on unless a scenario says otherwise
     EXPECT_FALSE(sc.scenario.params.liveness.enabled);
@@ -176,6 +181,7 @@ TEST(Scenario, LivenessParamsRoundTrip) {
     EXPECT_EQ(sc.scenario.params.liveness.park_gain, 5.0);
     EXPECT_EQ(sc.scenario.params.liveness.near_goal, 0.0);
     EXPECT_EQ(sc.scenario.params.liveness.free_tolerance, 0.25);
+    EXPECT_EQ(sc.scenario.params.liveness.retreat_weight, 0.75);
     const fs::path saved = tmp_dir() / "live_saved.json";
     save_scenario(sc.scenario, saved);
     EXPECT_EQ(load_scenario(saved, kShapes).scenario, sc.scenario);
@@ -191,7 +197,8 @@ TEST(Scenario, EverySteeringParameterReachesTheSimulation) {
                    "sidestep": false, "liveness": false, "liveness_window": 2,
                    "liveness_stall_distance": 0.2, "liveness_turn_rate": 0.5,
                    "liveness_max_turn": 1, "liveness_priority_gain": 2, "liveness_park_gain": 3,
-                   "liveness_free_tolerance": 0.2, "liveness_near_goal": 5},
+                   "liveness_free_tolerance": 0.2, "liveness_near_goal": 5,
+                   "liveness_retreat_weight": 0.3},
         "agent_defaults": {"max_speed": 3, "pref_speed": 2, "responsibility": 0.25,
                            "goal_radius": 0.75, "max_turn_rate": 0.5, "heading_policy": "velocity",
                            "brake_decel": 2.5},
@@ -217,6 +224,7 @@ TEST(Scenario, EverySteeringParameterReachesTheSimulation) {
     EXPECT_EQ(p.liveness.park_gain, 3.0);
     EXPECT_EQ(p.liveness.free_tolerance, 0.2);
     EXPECT_EQ(p.liveness.near_goal, 5.0);
+    EXPECT_EQ(p.liveness.retreat_weight, 0.3);
     EXPECT_EQ(p.liveness.seed, 7u);  // the scenario's seed
     const AgentDef& d = world.simulation().def(world.agent_id(0));
     EXPECT_EQ(d.max_speed, 3.0);

@@ -15,6 +15,11 @@ struct LivenessParams {
     double max_turn = 1.3;        // rad, the largest turn
     double priority_gain = 1.0;   // weight factor of the last stalled agent (>= 1; 1: none)
     double park_gain = 1.0;       // weight factor of an agent at its goal (>= 1; 1: none)
+    // Weight factor of an agent that is pushed back: held back, and farther from its goal than a
+    // window ago by more than stall_distance. With 0.5 the agent pushing it takes two thirds of
+    // each correction between them (in (0, 1]; 1: none, the default: measured, it moves which
+    // corpus scenes fail without fewer failing; docs/liveness_layer.md).
+    double retreat_weight = 1.0;
     // An agent whose last solved velocity was within free_tolerance x |preferred| of its
     // (turned) preferred velocity was not held back by anyone: its lack of progress is the
     // turn's own doing (an orbit around its goal), so it counts as progressing.
@@ -33,6 +38,7 @@ void check_liveness_params(const LivenessParams& p);
 struct LivenessStatus {
     bool stalled = false;
     bool parked = false;      // at its goal
+    bool retreating = false;  // held back and pushed away from its goal (retreat_weight)
     double stall_time = 0.0;  // s, grows while stalled, shrinks as fast once moving again
     double turn = 0.0;        // rad, clockwise turn applied to the preferred velocity
     double weight = 1.0;      // factor on the responsibility weight
