@@ -478,7 +478,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         l.max_turn = r.at_least(p, "liveness_max_turn", "/params", 0.0, 3.0, l.max_turn);
         l.priority_gain =
             r.at_least(p, "liveness_priority_gain", "/params", 1.0, 1e6, l.priority_gain);
-        l.park_gain = r.at_least(p, "liveness_park_gain", "/params", 1.0, 1e6, l.park_gain);
+        l.park_gain =
+            r.positive(p, "liveness_park_gain", "/params", l.park_gain, 1e6, "(a factor)");
         l.retreat_weight = r.positive(p, "liveness_retreat_weight", "/params", l.retreat_weight,
                                       1.0, "(a factor)");
         l.free_tolerance =

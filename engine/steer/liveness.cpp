@@ -17,7 +17,7 @@ void check_liveness_params(const LivenessParams& p) {
     need(std::isfinite(p.max_turn) && p.max_turn >= 0 && p.max_turn <= 3.0,
          "max_turn must be in [0, 3] rad");
     need(std::isfinite(p.priority_gain) && p.priority_gain >= 1, "priority_gain must be >= 1");
-    need(std::isfinite(p.park_gain) && p.park_gain >= 1, "park_gain must be >= 1");
+    need(std::isfinite(p.park_gain) && p.park_gain > 0, "park_gain must be > 0");
     need(std::isfinite(p.retreat_weight) && p.retreat_weight > 0 && p.retreat_weight <= 1,
          "retreat_weight must be in (0, 1]");
     need(std::isfinite(p.free_tolerance) && p.free_tolerance >= 0 && p.free_tolerance <= 1,

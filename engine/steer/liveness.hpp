@@ -17,7 +17,8 @@
 //   - stalled agents are ordered by remaining distance, then slot: the farther from its goal,
 //     the larger its responsibility weight (up to priority_gain times its own; 1 by default);
 //   - an agent at its goal (parked) takes park_gain times its weight (1 by default: measured, a
-//     parked agent that yields more is pushed off its goal and others' in turn);
+//     parked agent that yields more is pushed off its goal and others' in turn, and one that
+//     yields less leaves shipped scenes incomplete);
 //   - an agent held back and pushed away from its goal (retreating: farther from it than a window
 //     ago by more than stall_distance) takes retreat_weight as its weight (1 by default; below 1
 //     the agent pushing it takes the larger share of clearing the way).

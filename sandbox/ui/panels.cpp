@@ -185,7 +185,7 @@ void Editor::panel_steering_params(const Scenario& s) {
          [](SimParams& q, double v) { q.liveness.max_turn = v; });
     real("priority gain", l.priority_gain, 1.f, 10.f, "%.1f",
          [](SimParams& q, double v) { q.liveness.priority_gain = v; });
-    real("park gain", l.park_gain, 1.f, 10.f, "%.1f",
+    real("park gain", l.park_gain, 0.05f, 10.f, "%.2f",
          [](SimParams& q, double v) { q.liveness.park_gain = v; });
     real("retreat weight", l.retreat_weight, 0.05f, 1.f, "%.2f",
          [](SimParams& q, double v) { q.liveness.retreat_weight = v; });

@@ -157,13 +157,17 @@ TEST(Liveness, DeterministicForAnyThreadCount) {
     for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
 }
 
-// A sedan parked on its goal across the path of another: the layer marks it parked, the other
-// passes, both end at their goals without an overlap. With park_gain 20 (opt-in) the parked one
-// takes most of the avoidance and stays within 2 m of its goal; with the default (1) it takes
-// half, like anyone, and moves further out of the way before coming back.
-TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
+// A sedan parked on its goal across the path of another, for a parked agent's weight of
+// park_gain: the farthest it was pushed from its goal, whether both ended at their goals, and the
+// ticks with an overlap.
+struct ParkedOutcome {
+    double farthest = 0.0;
+    bool parked_seen = false, parked_home = false, mover_home = false;
+    std::size_t overlaps = 0;
+};
+ParkedOutcome parked_in_the_path(double park_gain) {
     SimParams p = params_with(Method::matrvo, true);
-    p.liveness.park_gain = 20.0;
+    p.liveness.park_gain = park_gain;
     Simulation sim(p);
     AgentDef d;
     d.shape = test::shape("sedan");
@@ -179,20 +183,56 @@ TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
     d.heading = 0.0;
     const AgentId mover = sim.add_agent(d);
     const std::vector<AgentId> ids{parked, mover};
-    double farthest = 0.0;
-    std::size_t overlaps = 0;
-    bool parked_seen = false;
+    ParkedOutcome o;
     for (int t = 0; t < 400; ++t) {
         sim.step(kDt);
-        parked_seen = parked_seen || sim.liveness(parked).parked;
-        farthest = std::max(farthest, sim.position(parked).norm());
-        overlaps += overlapping_pairs(sim, ids);
+        o.parked_seen = o.parked_seen || sim.liveness(parked).parked;
+        o.farthest = std::max(o.farthest, sim.position(parked).norm());
+        o.overlaps += overlapping_pairs(sim, ids);
     }
-    EXPECT_TRUE(parked_seen);
-    EXPECT_LE(farthest, 2.0);               // it stays near its goal
-    EXPECT_TRUE(sim.reached_goal(parked));  // and came back
-    EXPECT_TRUE(sim.reached_goal(mover));
-    EXPECT_EQ(overlaps, 0u);
+    o.parked_home = sim.reached_goal(parked);
+    o.mover_home = sim.reached_goal(mover);
+    return o;
+}
+
+// The other passes and both end at their goals without an overlap, for a parked agent that takes
+// less (0.25), as much (1, the default) or more (4) than its share.
+TEST(Liveness, ParkedAgentInThePathEndsAtItsGoal) {
+    EXPECT_EQ(LivenessParams{}.park_gain, 1.0);
+    for (double gain : {0.25, 1.0, 4.0}) {
+        const ParkedOutcome o = parked_in_the_path(gain);
+        EXPECT_TRUE(o.parked_seen) << gain;
+        EXPECT_TRUE(o.parked_home) << gain;
+        EXPECT_TRUE(o.mover_home) << gain;
+        EXPECT_EQ(o.overlaps, 0u) << gain;
+        EXPECT_GT(o.farthest, 0.0) << gain;  // it was in the way
+    }
+}
+
+// While parked, an agent's responsibility is its own times park_gain, also below 1; once it
+// leaves its goal radius the factor is gone.
+TEST(Liveness, ParkedWeightIsTheParkGain) {
+    for (double gain : {0.25, 3.0}) {
+        SimParams p = params_with(Method::orca, true);
+        p.liveness.park_gain = gain;
+        Simulation sim(p);
+        AgentDef d;
+        d.shape = test::shape("sedan");
+        d.responsibility = 0.5;
+        d.goal_radius = 0.5;
+        d.position = Vec2(0, 0);
+        d.goal = Vec2(0, 0);
+        const AgentId a = sim.add_agent(d);
+        d.position = Vec2(30, 0);
+        d.goal = Vec2(60, 0);
+        const AgentId b = sim.add_agent(d);
+        sim.step(kDt);
+        EXPECT_TRUE(sim.liveness(a).parked);
+        EXPECT_EQ(sim.liveness(a).weight, gain);
+        EXPECT_EQ(sim.effective_responsibility(a), 0.5 * gain);
+        EXPECT_FALSE(sim.liveness(b).parked);
+        EXPECT_EQ(sim.effective_responsibility(b), 0.5);
+    }
 }
 
 TEST(Liveness, AgentFactorIsAFixedFunctionOfSeedAndSlot) {
@@ -346,6 +386,11 @@ TEST(Liveness, InvalidParametersThrow) {
     p = SimParams{};
     p.liveness.priority_gain = 0.5;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);
+    for (double g : {0.0, -1.0, std::nan("")}) {
+        p = SimParams{};
+        p.liveness.park_gain = g;
+        EXPECT_THROW(Simulation{p}, std::invalid_argument) << g;
+    }
     p = SimParams{};
     p.liveness.free_tolerance = 1.5;
     EXPECT_THROW(Simulation{p}, std::invalid_argument);

@@ -106,6 +106,8 @@ TEST(Scenario, ValidationErrorsNameThePathAndReason) {
     expect_error(with_agents(kAgent0, R"("method": "rvo3", )"), "/method", "unknown method 'rvo3'");
     expect_error(with_agents(kAgent0, R"("params": {"tua": 2}, )"), "/params/tua", "unknown field");
     expect_error(with_agents(kAgent0, R"("params": {"tau": -1}, )"), "/params/tau", "must be > 0");
+    expect_error(with_agents(kAgent0, R"("params": {"liveness_park_gain": 0}, )"),
+                 "/params/liveness_park_gain", "must be > 0");
     expect_error(with_agents(kAgent0, R"("params": {"liveness_retreat_weight": 0}, )"),
                  "/params/liveness_retreat_weight", "must be > 0");
     expect_error(with_agents(kAgent0, R"("params": {"liveness_retreat_weight": 1.5}, )"),

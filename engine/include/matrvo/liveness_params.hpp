@@ -14,7 +14,11 @@ struct LivenessParams {
     double turn_rate = 0.25;      // rad per second stalled: the right turn of the preference
     double max_turn = 1.3;        // rad, the largest turn
     double priority_gain = 1.0;   // weight factor of the last stalled agent (>= 1; 1: none)
-    double park_gain = 1.0;       // weight factor of an agent at its goal (>= 1; 1: none)
+    // Weight factor of an agent at its goal (> 0; 1: like anyone, the default). Below 1 it takes
+    // the smaller share of each correction (0.25: a fifth against an agent of weight 1), above 1
+    // the larger. Measured both ways on the corpora and the shipped scenes, neither is a better
+    // default (docs/liveness_layer.md).
+    double park_gain = 1.0;
     // Weight factor of an agent that is pushed back: held back, and farther from its goal than a
     // window ago by more than stall_distance. With 0.5 the agent pushing it takes two thirds of
     // each correction between them (in (0, 1]; 1: none, the default: measured, it moves which

@@ -35,7 +35,7 @@ struct SimParams {
     // is collision-free over a shorter horizon is preferred to one that penetrates the longer one
     // (Theorem 2 then holds for the shorter horizon). 0 gives ORCA's plain fallback.
     int horizon_backoff = 3;
-    // Stall detection, symmetry breaking, priorities and parked agents yielding (liveness.hpp,
+    // Stall detection, symmetry breaking, priorities and parked agents' weights (liveness.hpp,
     // docs/liveness_layer.md): only preferred velocities and responsibility weights change.
     LivenessParams liveness;
     bool operator==(const SimParams&) const = default;
