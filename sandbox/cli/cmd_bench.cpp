@@ -150,6 +150,10 @@ std::vector<Row> run_scene(const std::string& scene, Generator gen,
     return rows;
 }
 
+double bytes_per_agent(const matrvo::MemoryUse& m, int agents) {
+    return agents > 0 ? static_cast<double>(m.agent_bytes) / agents : 0.0;
+}
+
 nlohmann::json memory_json(const matrvo::MemoryUse& m, int agents) {
     nlohmann::json kinds = nlohmann::json::array();
     for (const auto& k : m.kinds)
@@ -158,7 +162,7 @@ nlohmann::json memory_json(const matrvo::MemoryUse& m, int agents) {
                          {"agents", k.agents},
                          {"table_bytes", k.table_bytes}});
     return {{"agent_bytes", m.agent_bytes},
-            {"bytes_per_agent", agents > 0 ? static_cast<double>(m.agent_bytes) / agents : 0.0},
+            {"bytes_per_agent", bytes_per_agent(m, agents)},
             {"table_bytes", m.table_bytes},
             {"kinds", kinds}};
 }
@@ -214,7 +218,7 @@ int bench(const BenchArgs& a) {
                             x.scene.c_str(), std::string(matrvo::method_name(x.method)).c_str(),
                             x.agents, x.threads, x.ms_per_step, x.us_per_agent_step,
                             x.cpu_ms_per_step, x.neighbours, x.lines, x.infeasible,
-                            static_cast<double>(x.memory.agent_bytes) / x.agents,
+                            bytes_per_agent(x.memory, x.agents),
                             static_cast<double>(x.memory.table_bytes) / 1024.0);
                     std::fflush(stdout);
                 }
