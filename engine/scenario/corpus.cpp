@@ -329,14 +329,15 @@ class Builder {
     }
 
     // Duration: two and a half free-flow times of the slowest straight trip plus 30 s, in whole
-    // 10 s, between 60 and 300 s.
+    // 10 s, between 60 and 600 s (the largest rings need about 420 s: a cap of 300 s gave them
+    // less than two free-flow times).
     static void finish(Scenario& s, const LoadedScenario& l) {
         double ff = 0.0;
         for (const ScenarioAgent& a : l.agents)
             if (a.goal) ff = std::max(ff, (*a.goal - a.position).norm() / a.params.pref_speed);
         for (const ScenarioAgent& a : s.agents)
             if (a.goal) ff = std::max(ff, (*a.goal - a.position).norm() / a.params.pref_speed);
-        s.duration = std::clamp(10.0 * std::ceil((2.5 * ff + 30.0) / 10.0), 60.0, 300.0);
+        s.duration = std::clamp(10.0 * std::ceil((2.5 * ff + 30.0) / 10.0), 60.0, 600.0);
     }
 
     void build(int recipe, const std::string& stem) {
