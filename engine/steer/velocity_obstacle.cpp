@@ -11,55 +11,87 @@ namespace matrvo {
 namespace {
 
 // Tangent legs of the cone from the origin around M (paper Sec. 4.3). For circle k at distance
-// |c| > r, the tangent directions are (L c +- r perp(c)) / |c|^2 with L = sqrt(|c|^2 - r^2).
-// When the origin is outside the convex M all directions lie in one open half-plane, so "most
-// counter-clockwise" is a total order and the extreme ones are M's legs.
+// |c| > r, the tangent directions are (L c +- r perp(c)) / |c|^2 with L = sqrt(|c|^2 - r^2); the
+// legs are those of the two circles where they touch M (cone_legs finds them).
 struct Legs {
     Vec2 left_dir, right_dir;    // unit directions
     double left_len, right_len;  // distance from the origin to the tangent points
 };
 
-// kSize > 0: the hull has exactly kSize circles (loops unrolled for the small sums of the hot
-// path); 0: any size.
+// The part of M's boundary seen from the origin (outward normal n with h(n) < 0): circles
+// first, first + 1, ..., first + circles - 1 (cyclic), with the tangent segments between
+// consecutive ones. The first holds the left leg's tangent point, the last the right leg's.
+struct Front {
+    int first = 0;
+    int circles = 1;
+};
+
+// One circle (a disc M): both legs touch it, the whole hull is its only element.
+bool disc_legs(const Circle& c, Legs& legs) {
+    const double d2 = c.c.squaredNorm();
+    const double l2 = d2 - c.r * c.r;
+    if (!(l2 > 0.0)) return false;  // the origin is inside the circle
+    const double len = std::sqrt(l2);
+    legs.left_dir = (len * c.c + c.r * perp(c.c)) * (1.0 / d2);
+    legs.right_dir = (len * c.c - c.r * perp(c.c)) * (1.0 / d2);
+    legs.left_len = legs.right_len = len;
+    return true;
+}
+
+// Hulls of two or more circles (kSize > 0: exactly kSize, loops unrolled for the small sums of
+// the hot path; 0: any size). Tangent segment k is visible when h(normal[k]) < 0. The normals
+// with h < 0 form one open arc (empty when the origin is in M), entered counter-clockwise at the
+// left leg's normal and left at the right leg's, so the visible segments are one cyclic run
+// k1..k2: the left leg touches circle k1 (its own normals go from h >= 0 to h < 0), the right
+// leg circle k2 + 1. No segment visible: the arc lies in one circle's normals, the circle whose
+// normal interval holds -c (the direction to the origin); every segment visible: in the one
+// circle whose interval exceeds a half-turn. Only the tangent circles need a square root.
 template <int kSize>
-bool cone_legs(const CircleHullView& m, Legs& legs) {
+bool cone_legs(const CircleHullView& m, Legs& legs, Front& front) {
     const int size = kSize > 0 ? kSize : m.size;
-    // Unnormalised tangent directions (length |c|^2) are compared by the sign of their cross
-    // product; only the two winners are normalised.
-    Vec2 left_raw = Vec2::Zero(), right_raw = Vec2::Zero();
-    double left_d2 = 1.0, right_d2 = 1.0;
-    double scale = 0.0;  // an upper bound of |c| + r suffices for the verification's tolerance
+    int k1 = -1, k2 = -1, visible = 0, runs = 0;
+    bool prev = m.circle[size - 1].c.dot(m.normal[size - 1]) + m.circle[size - 1].r < 0.0;
     for (int k = 0; k < size; ++k) {
-        const Vec2& c = m.circle[k].c;
-        const double r = m.circle[k].r;
-        scale = std::max(scale, std::abs(c.x()) + std::abs(c.y()) + r);
-        const double d2 = c.squaredNorm();
-        const double l2 = d2 - r * r;
-        if (!(l2 > 0.0)) return false;  // the origin is inside circle k
-        const double len = std::sqrt(l2);
-        const Vec2 left = len * c + r * perp(c);
-        const Vec2 right = len * c - r * perp(c);
-        if (k == 0 || cross(left_raw, left) > 0.0) {
-            left_raw = left;
-            left_d2 = d2;
-            legs.left_len = len;
-        }
-        if (k == 0 || cross(right_raw, right) < 0.0) {
-            right_raw = right;
-            right_d2 = d2;
-            legs.right_len = len;
-        }
+        const bool vis = m.circle[k].c.dot(m.normal[k]) + m.circle[k].r < 0.0;
+        visible += vis;
+        if (vis && !prev) k1 = k, ++runs;
+        if (!vis && prev) k2 = k;  // segment k - 1 ends the run
+        prev = vis;
     }
-    legs.left_dir = left_raw * (1.0 / left_d2);  // one division per leg, not per component
-    legs.right_dir = right_raw * (1.0 / right_d2);
-    // Verify: every circle lies right of the left leg and left of the right leg, and the cone is
-    // narrower than pi. This fails whenever the origin is inside M (no line through it separates).
-    const double tol = 1e-12 * scale;
-    const Vec2 nl = perp(legs.left_dir), nr = -perp(legs.right_dir);
-    for (int k = 0; k < size; ++k) {
-        const Circle& c = m.circle[k];
-        if (c.c.dot(nl) + c.r > tol || c.c.dot(nr) + c.r > tol) return false;
+    int kl = -1, kr = -1;
+    if (visible == 0 || visible == size) {
+        for (int k = 0; k < size && kl < 0; ++k) {
+            const Vec2& n_in = m.normal[k == 0 ? size - 1 : k - 1];
+            const Vec2& n_out = m.normal[k];
+            if (visible == 0 ? in_normal_interval(-m.circle[k].c, n_in, n_out)
+                             : cross(n_in, n_out) < 0.0)
+                kl = k;
+        }
+        if (kl < 0) return false;  // the origin is in M
+        kr = kl;
+        front = {kl, visible == 0 ? 1 : size + 1};
+    } else {
+        // Rounding can split the run when the origin nearly touches M: the collision case.
+        if (runs != 1) return false;
+        kl = k1;
+        kr = k2;  // the circle after the run's last segment
+        front = {k1, (k2 - k1 + size) % size + 1};
     }
+    if (kl == kr) {
+        if (!disc_legs(m.circle[kl], legs)) return false;
+    } else {
+        const Circle& l = m.circle[kl];
+        const Circle& r = m.circle[kr];
+        const double dl = l.c.squaredNorm(), dr = r.c.squaredNorm();
+        const double l2 = dl - l.r * l.r, r2 = dr - r.r * r.r;
+        if (!(l2 > 0.0) || !(r2 > 0.0)) return false;  // the origin is on a tangent circle
+        legs.left_len = std::sqrt(l2);
+        legs.right_len = std::sqrt(r2);
+        legs.left_dir = (legs.left_len * l.c + l.r * perp(l.c)) * (1.0 / dl);
+        legs.right_dir = (legs.right_len * r.c - r.r * perp(r.c)) * (1.0 / dr);
+    }
+    // The cone is narrower than a half-turn whenever the origin is outside M; rounding at a
+    // touching pair can break that, which is then treated as the collision case.
     return cross(legs.right_dir, legs.left_dir) > 0.0;
 }
 
@@ -76,7 +108,7 @@ inline void take(Best& b, const Vec2& p, const Vec2& q, const Vec2& n) {
 
 // Nearest point of the boundary of tau VO = union over s >= 1 of s M to p (all in M's scale).
 template <int kSize>
-Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
+Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Front& front, const Vec2& p) {
     const int size = kSize > 0 ? kSize : m.size;
     Best best;
     // Legs: rays from the tangent points outward.
@@ -86,18 +118,20 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
     take(best, p, sr * legs.right_dir, -perp(legs.right_dir));
     // p beyond a leg's line (the VO lies on the other side: h(n_leg) <= 0) and past its tangent
     // point: the foot on that leg is the nearest point of the whole convex VO, so no front-face
-    // candidate can be closer. Common for neighbours passing beside each other.
+    // candidate can be closer.
     if ((cross(legs.left_dir, p) > 0.0 && p.dot(legs.left_dir) >= legs.left_len) ||
         (cross(p, legs.right_dir) > 0.0 && p.dot(legs.right_dir) >= legs.right_len))
         return best;
-    // Front face: the visible boundary of M (outward normal n with h(n) < 0). An arc's visible
-    // part ends at a tangent point (a leg's start) or at a segment end, both candidates already.
-    for (int k = 0; k < size; ++k) {
+    // Front face: the visible boundary of M (outward normal n with h(n) < 0), the circles and
+    // segments cone_legs found. An arc's visible part ends at a tangent point (a leg's start) or
+    // at a segment end, both candidates already.
+    int k = front.first;
+    for (int j = 0;; ++j) {
         const Circle& c = m.circle[k];
         const Vec2 d = p - c.c;
         // The arc point c + r d / |d| is visible only if c . d < -r |d|, so c . d < 0 first
-        // (cheap, and it rejects the back half of M); the ownership test needs only signs, so
-        // the square root is taken for candidates only.
+        // (cheap); the ownership test needs only signs, so the square root is taken for
+        // candidates only.
         const bool owned =
             c.c.dot(d) < 0.0 &&
             (size == 1 || in_normal_interval(d, m.normal[k == 0 ? size - 1 : k - 1], m.normal[k]));
@@ -108,10 +142,11 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
                 if (c.c.dot(dir) + c.r < 0.0) take(best, p, c.c + c.r * dir, dir);
             }
         }
-        if (size == 1) break;
+        if (j + 1 >= front.circles) break;
+        // Tangent segment k, visible: it lies between two circles of the front.
         const Vec2& n = m.normal[k];
-        if (c.c.dot(n) + c.r >= 0.0) continue;  // segment not visible from the origin
-        const Circle& c2 = m.circle[k + 1 == size ? 0 : k + 1];
+        k = k + 1 == size ? 0 : k + 1;
+        const Circle& c2 = m.circle[k];
         const Vec2 a = c.c + c.r * n;
         const Vec2 ab = c2.c + c2.r * n - a;
         const double l2 = ab.squaredNorm();
@@ -126,23 +161,24 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Vec2& p) {
 VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt) {
     VoNearest r;
     Legs legs{};
+    Front front;
     if (m.size == 0) return r;
     bool outside = false;
     switch (m.size) {
         case 1:
-            outside = cone_legs<1>(m, legs);
+            outside = disc_legs(m.circle[0], legs);
             break;
         case 2:
-            outside = cone_legs<2>(m, legs);
+            outside = cone_legs<2>(m, legs, front);
             break;
         case 3:
-            outside = cone_legs<3>(m, legs);
+            outside = cone_legs<3>(m, legs, front);
             break;
         case 4:
-            outside = cone_legs<4>(m, legs);
+            outside = cone_legs<4>(m, legs, front);
             break;
         default:
-            outside = cone_legs<0>(m, legs);
+            outside = cone_legs<0>(m, legs, front);
             break;
     }
     if (!outside) {
@@ -159,19 +195,19 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     Best b;
     switch (m.size) {
         case 1:
-            b = nearest_on_cone<1>(m, legs, p);
+            b = nearest_on_cone<1>(m, legs, front, p);
             break;
         case 2:
-            b = nearest_on_cone<2>(m, legs, p);
+            b = nearest_on_cone<2>(m, legs, front, p);
             break;
         case 3:
-            b = nearest_on_cone<3>(m, legs, p);
+            b = nearest_on_cone<3>(m, legs, front, p);
             break;
         case 4:
-            b = nearest_on_cone<4>(m, legs, p);
+            b = nearest_on_cone<4>(m, legs, front, p);
             break;
         default:
-            b = nearest_on_cone<0>(m, legs, p);
+            b = nearest_on_cone<0>(m, legs, front, p);
             break;
     }
     r.u = b.q / tau - v;

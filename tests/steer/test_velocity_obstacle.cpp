@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry/circle_hull.hpp"
 #include "geometry/minkowski.hpp"
 #include "steer/velocity_obstacle.hpp"
 
@@ -97,35 +98,91 @@ Case random_case(std::mt19937& rng) {
     }
 }
 
+// Checks vo_nearest at one query against brute force; returns +1 inside, -1 outside, 0 when the
+// query is on the boundary (the sign is a coin toss there). Fatal failures end the test.
+int expect_brute_force_answer(const CircleHullView& m, const Vec2& v, double tau, int trial) {
+    const VoNearest r = vo_nearest(m, v, tau, 0.1);
+    EXPECT_FALSE(r.overlapping) << trial;
+    EXPECT_NEAR(r.normal.norm(), 1.0, 1e-12) << trial;
+    const double depth = vo_depth(m, v, tau);
+    if (std::abs(depth) < 1e-6) return 0;
+    EXPECT_EQ(r.inside, depth < 0.0) << trial;
+    const double sd = brute_vo_signed_distance(m, v, tau);
+    if (std::abs(sd) > 1e-6) {
+        EXPECT_EQ(r.inside, sd < 0.0) << trial;
+    }
+    // Inside: the support-function route; outside: the convex search over the scale.
+    const double brute = r.inside ? -sd : brute_outside_distance(m, v, tau);
+    EXPECT_NEAR(r.u.norm(), brute, 1e-6 * (1.0 + brute))
+        << trial << (r.inside ? " inside" : " outside");
+    // The nearest point is on the boundary with the VO on the inner side of the normal.
+    const Vec2 q = v + r.u;
+    const double eps = 1e-5;
+    EXPECT_GT(vo_depth(m, q + eps * r.normal, tau), 0.0) << trial;
+    EXPECT_LE(vo_depth(m, q - eps * r.normal, tau), 0.0) << trial;
+    return r.inside ? 1 : -1;
+}
+
 TEST(VelocityObstacle, NearestPointMatchesBruteForce) {
     std::mt19937 rng(17);
     int inside = 0, outside = 0;
-    for (int trial = 0; trial < 1500; ++trial) {
+    for (int trial = 0; trial < 1500 && !HasFailure(); ++trial) {
         const Case c = random_case(rng);
-        const double tau = trial % 2 ? 2.0 : 5.0;
-        const VoNearest r = vo_nearest(c.m.view(), c.v, tau, 0.1);
-        ASSERT_FALSE(r.overlapping);
-        ASSERT_NEAR(r.normal.norm(), 1.0, 1e-12);
-        const double depth = vo_depth(c.m.view(), c.v, tau);
-        if (std::abs(depth) < 1e-6) continue;  // on the boundary: the sign is a coin toss
-        ASSERT_EQ(r.inside, depth < 0.0) << trial;
-        const double sd = brute_vo_signed_distance(c.m.view(), c.v, tau);
-        if (std::abs(sd) > 1e-6) {
-            ASSERT_EQ(r.inside, sd < 0.0) << trial;
-        }
-        // Inside: the support-function route; outside: the convex search over the scale.
-        const double brute = r.inside ? -sd : brute_outside_distance(c.m.view(), c.v, tau);
-        ASSERT_NEAR(r.u.norm(), brute, 1e-6 * (1.0 + brute))
-            << trial << (r.inside ? " inside" : " outside");
-        // The nearest point is on the boundary with the VO on the inner side of the normal.
-        const Vec2 q = c.v + r.u;
-        const double eps = 1e-5;
-        ASSERT_GT(vo_depth(c.m.view(), q + eps * r.normal, tau), 0.0) << trial;
-        ASSERT_LE(vo_depth(c.m.view(), q - eps * r.normal, tau), 0.0) << trial;
-        (r.inside ? inside : outside) += 1;
+        const int side = expect_brute_force_answer(c.m.view(), c.v, trial % 2 ? 2.0 : 5.0, trial);
+        inside += side > 0;
+        outside += side < 0;
     }
     EXPECT_GT(inside, 50);
     EXPECT_GT(outside, 200);
+}
+
+// Hulls of 5-12 circles (the size of ERVO's ellipse sums), whose front faces span several
+// circles and segments, with the origin outside.
+TEST(VelocityObstacle, LargeHullsMatchBruteForce) {
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<int> count(5, 12);
+    std::uniform_real_distribution<double> off(-9, 9), vel(-3, 3);
+    int inside = 0, outside = 0, sizes_over_four = 0;
+    for (int trial = 0; trial < 600 && !HasFailure(); ++trial) {
+        std::vector<Circle> cs(static_cast<std::size_t>(count(rng)));
+        const Vec2 shift(off(rng), off(rng));
+        for (Circle& c : cs) c = random_circle(rng, 2.0), c.c += shift;
+        CircleHull m;
+        ASSERT_TRUE(circle_hull(cs, m));
+        if (signed_distance(m.view(), Vec2::Zero()) < 0.05) continue;
+        sizes_over_four += m.size() > 4;
+        const int side = expect_brute_force_answer(m.view(), Vec2(vel(rng), vel(rng)), 3.0, trial);
+        inside += side > 0;
+        outside += side < 0;
+    }
+    EXPECT_GT(sizes_over_four, 100);
+    EXPECT_GT(inside, 30);
+    EXPECT_GT(outside, 100);
+}
+
+// The collision case (origin in M, horizon dt) is chosen exactly when the origin is in M, for
+// tuple sums and larger hulls, the origin placed inside, outside and near the boundary.
+TEST(VelocityObstacle, CollisionCaseExactlyWhenTheOriginIsInM) {
+    std::mt19937 rng(29);
+    std::uniform_int_distribution<int> count(1, 9);
+    std::uniform_real_distribution<double> off(-3, 3), vel(-3, 3);
+    int in = 0, out = 0, near = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        std::vector<Circle> cs(static_cast<std::size_t>(count(rng)));
+        const Vec2 shift(off(rng), off(rng));
+        for (Circle& c : cs) c = random_circle(rng, 1.5), c.c += shift;
+        CircleHull m;
+        ASSERT_TRUE(circle_hull(cs, m));
+        const double sd = signed_distance(m.view(), Vec2::Zero());
+        if (std::abs(sd) < 1e-9) continue;
+        near += std::abs(sd) < 0.05;
+        const VoNearest r = vo_nearest(m.view(), Vec2(vel(rng), vel(rng)), 3.0, 0.1);
+        ASSERT_EQ(r.overlapping, sd < 0.0) << trial << " sd " << sd << " size " << m.size();
+        (sd < 0.0 ? in : out) += 1;
+    }
+    EXPECT_GT(in, 500);
+    EXPECT_GT(out, 500);
+    EXPECT_GT(near, 50);
 }
 
 // The per-step path (tuple hulls built in the shape frame, moved to the world once, sum by the
