@@ -35,7 +35,7 @@ bool disc_legs(const Circle& c, Legs& legs) {
     legs.left_dir = (len * c.c + c.r * perp(c.c)) * (1.0 / d2);
     legs.right_dir = (len * c.c - c.r * perp(c.c)) * (1.0 / d2);
     legs.left_len = legs.right_len = len;
-    return true;
+    return cross(legs.right_dir, legs.left_dir) > 0.0;  // false for a point (r = 0)
 }
 
 // Hulls of two or more circles (kSize > 0: exactly kSize, loops unrolled for the small sums of
