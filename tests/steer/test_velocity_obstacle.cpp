@@ -136,19 +136,26 @@ TEST(VelocityObstacle, NearestPointMatchesBruteForce) {
     EXPECT_GT(outside, 200);
 }
 
+// Hull of n random circles of spread `spread` around a shift in [-shift, shift]^2.
+CircleHull random_hull(std::mt19937& rng, int n, double spread, double shift) {
+    std::uniform_real_distribution<double> off(-shift, shift);
+    std::vector<Circle> cs(static_cast<std::size_t>(n));
+    const Vec2 centre(off(rng), off(rng));
+    for (Circle& c : cs) c = random_circle(rng, spread), c.c += centre;
+    CircleHull m;
+    EXPECT_TRUE(circle_hull(cs, m));
+    return m;
+}
+
 // Hulls of 5-12 circles (the size of ERVO's ellipse sums), whose front faces span several
 // circles and segments, with the origin outside.
 TEST(VelocityObstacle, LargeHullsMatchBruteForce) {
     std::mt19937 rng(23);
     std::uniform_int_distribution<int> count(5, 12);
-    std::uniform_real_distribution<double> off(-9, 9), vel(-3, 3);
+    std::uniform_real_distribution<double> vel(-3, 3);
     int inside = 0, outside = 0, sizes_over_four = 0;
     for (int trial = 0; trial < 600 && !HasFailure(); ++trial) {
-        std::vector<Circle> cs(static_cast<std::size_t>(count(rng)));
-        const Vec2 shift(off(rng), off(rng));
-        for (Circle& c : cs) c = random_circle(rng, 2.0), c.c += shift;
-        CircleHull m;
-        ASSERT_TRUE(circle_hull(cs, m));
+        const CircleHull m = random_hull(rng, count(rng), 2.0, 9.0);
         if (signed_distance(m.view(), Vec2::Zero()) < 0.05) continue;
         sizes_over_four += m.size() > 4;
         const int side = expect_brute_force_answer(m.view(), Vec2(vel(rng), vel(rng)), 3.0, trial);
@@ -165,14 +172,10 @@ TEST(VelocityObstacle, LargeHullsMatchBruteForce) {
 TEST(VelocityObstacle, CollisionCaseExactlyWhenTheOriginIsInM) {
     std::mt19937 rng(29);
     std::uniform_int_distribution<int> count(1, 9);
-    std::uniform_real_distribution<double> off(-3, 3), vel(-3, 3);
+    std::uniform_real_distribution<double> vel(-3, 3);
     int in = 0, out = 0, near = 0;
-    for (int trial = 0; trial < 4000; ++trial) {
-        std::vector<Circle> cs(static_cast<std::size_t>(count(rng)));
-        const Vec2 shift(off(rng), off(rng));
-        for (Circle& c : cs) c = random_circle(rng, 1.5), c.c += shift;
-        CircleHull m;
-        ASSERT_TRUE(circle_hull(cs, m));
+    for (int trial = 0; trial < 4000 && !HasFailure(); ++trial) {
+        const CircleHull m = random_hull(rng, count(rng), 1.5, 3.0);
         const double sd = signed_distance(m.view(), Vec2::Zero());
         if (std::abs(sd) < 1e-9) continue;
         near += std::abs(sd) < 0.05;
