@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -24,7 +25,8 @@ struct PairCase {
 
 std::vector<PairCase> pair_cases() {
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), d(3, 8), vel(-1.5, 1.5), r(0.4, 0.9);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), d(3, 8),
+        vel(-1.5, 1.5), r(0.4, 0.9);
     std::vector<PairCase> cs;
     for (int i = 0; i < kCases; ++i) {
         PairCase c;
@@ -138,7 +140,8 @@ BENCHMARK(BM_EllipsePairHalfPlane);
 void BM_Lp(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), d(2.0, 10.0), vel(-1.3, 1.3);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), d(2.0, 10.0),
+        vel(-1.3, 1.3);
     std::vector<std::vector<HalfPlane>> sets(64);
     for (auto& lines : sets) {
         const Vec2 va(vel(rng), vel(rng));

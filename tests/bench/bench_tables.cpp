@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct Pose {
 
 std::vector<Pose> random_poses(int n) {
     std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(-6, 6), uh(-M_PI, M_PI);
+    std::uniform_real_distribution<double> u(-6, 6), uh(-std::numbers::pi, std::numbers::pi);
     std::vector<Pose> out;
     for (int i = 0; i < n; ++i) {
         const double h = uh(rng);
@@ -159,7 +160,7 @@ void BM_HeadingFit(benchmark::State& state) {
     agent.tuple_c0 = c0;
     agent.tuple_c1 = c1;
     agent.width = &w;
-    agent.heading = agent.rest_heading = M_PI / 2;
+    agent.heading = agent.rest_heading = std::numbers::pi / 2;
     agent.velocity = Vec2(1.5, 0);
     HeadingFitScratch scratch;
     const HeadingFitParams params;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "render/camera.hpp"
@@ -111,7 +112,7 @@ TEST(Render, AgentPixelsWhereAgentsAreAndBackgroundElsewhere) {
 double hull_distance_brute(const Vec2& p, const Circle& a, const Circle& b) {
     double sd = -1e9;
     for (int k = 0; k < 1440; ++k) {
-        const double t = k * M_PI / 720.0;
+        const double t = k * std::numbers::pi / 720.0;
         const Vec2 d(std::cos(t), std::sin(t));
         const double h = std::max(a.c.dot(d) + a.r, b.c.dot(d) + b.r);
         sd = std::max(sd, p.dot(d) - h);
@@ -213,7 +214,7 @@ TEST(Triangulate, RandomStarPolygonsAreCoveredExactlyOnce) {
         const int n = 3 + trial % 40;
         Polygon p;
         for (int k = 0; k < n; ++k) {
-            const double t = 2 * M_PI * k / n;
+            const double t = 2 * std::numbers::pi * k / n;
             p.push_back(rad(rng) * Vec2(std::cos(t), std::sin(t)));
         }
         if (trial % 2) std::reverse(p.begin(), p.end());  // both orientations

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -25,7 +26,7 @@ double brute_signed_distance(const std::vector<Circle>& cs, const Vec2& p, int d
         return p.dot(n) - brute_support(cs, n);
     };
     double best = -1e300, best_a = 0.0;
-    const double step = 2.0 * M_PI / dirs;
+    const double step = 2.0 * std::numbers::pi / dirs;
     for (int i = 0; i < dirs; ++i) {
         const double v = g(step * i);
         if (v > best) best = v, best_a = step * i;
@@ -59,7 +60,7 @@ TEST(CircleHull, SupportMatchesBruteForce) {
         CircleHull h;
         ASSERT_TRUE(circle_hull(cs, h)) << trial;
         for (int i = 0; i < 256; ++i) {
-            const double a = 2.0 * M_PI * (i + 0.37) / 256;
+            const double a = 2.0 * std::numbers::pi * (i + 0.37) / 256;
             const Vec2 dir(std::cos(a), std::sin(a));
             ASSERT_NEAR(h.support(dir), brute_support(cs, dir), 1e-9) << trial;
         }
@@ -84,10 +85,11 @@ TEST(CircleHull, NormalsAreTangentAndCounterClockwise) {
             ASSERT_NEAR(b.c.dot(n) + b.r, brute_support(cs, n), 1e-9) << trial;
             const Vec2& prev = h.normal((k + h.size() - 1) % h.size());
             double t = std::atan2(cross(prev, n), prev.dot(n));
-            if (t < -1e-9) t += 2.0 * M_PI;
+            if (t < -1e-9) t += 2.0 * std::numbers::pi;
             turned += t;
         }
-        ASSERT_NEAR(turned, 2.0 * M_PI, 1e-6) << trial;  // normals make exactly one turn
+        ASSERT_NEAR(turned, 2.0 * std::numbers::pi, 1e-6)
+            << trial;  // normals make exactly one turn
     }
 }
 
@@ -122,7 +124,7 @@ TEST(CircleHull, ContainsConvexCombinationsOfInputDiscs) {
         for (int s = 0; s < 20; ++s) {
             // A point of a disc, or a convex combination of points of two discs.
             auto disc_point = [&](const Circle& c) {
-                const double a = 2.0 * M_PI * u(rng), r = c.r * std::sqrt(u(rng));
+                const double a = 2.0 * std::numbers::pi * u(rng), r = c.r * std::sqrt(u(rng));
                 return Vec2(c.c + r * Vec2(std::cos(a), std::sin(a)));
             };
             const Circle& c1 = cs[rng() % cs.size()];
@@ -164,7 +166,7 @@ TEST(CircleHull, DegenerateConfigurations) {
     ASSERT_TRUE(circle_hull(poke, h));
     EXPECT_EQ(h.size(), 4);
     for (int i = 0; i < 360; ++i) {
-        const Vec2 n(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+        const Vec2 n(std::cos(i * std::numbers::pi / 180), std::sin(i * std::numbers::pi / 180));
         ASSERT_NEAR(h.support(n), brute_support(poke, n), 1e-12);
     }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "geometry/convex_decomposition.hpp"
@@ -80,7 +81,8 @@ TEST(ConvexDecomposition, LargeConvexIsSplitIntoEightVertexPieces) {
     std::mt19937_64 rng(2);
     Polygon circle;
     for (int k = 0; k < 40; ++k)
-        circle.emplace_back(std::cos(k * 0.05 * M_PI), std::sin(k * 0.05 * M_PI));
+        circle.emplace_back(std::cos(k * 0.05 * std::numbers::pi),
+                            std::sin(k * 0.05 * std::numbers::pi));
     check_decomposition(circle, rng);
     EXPECT_EQ(split_convex(circle, 8).size(), 7u);  // fan: 1 + 6 per piece after the first
 }
@@ -99,7 +101,7 @@ TEST(ConvexDecomposition, RandomStarShapedPolygons) {
         const int n = 5 + trial % 30;
         Polygon p;
         for (int k = 0; k < n; ++k) {
-            const double a = 2.0 * M_PI * k / n, rad = r(rng);
+            const double a = 2.0 * std::numbers::pi * k / n, rad = r(rng);
             p.emplace_back(rad * std::cos(a), rad * std::sin(a));
         }
         SCOPED_TRACE(trial);

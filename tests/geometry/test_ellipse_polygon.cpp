@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "geometry/ellipse_polygon.hpp"
@@ -31,9 +32,9 @@ TEST(EllipsePolygon, ContainsEllipseAndEdgesAreTangent) {
             // Edge line n . x = n . a supports the ellipse exactly: tangent and containing.
             ASSERT_NEAR(n.dot(a), ellipse_support(e, n), 1e-9 * (1 + e.a + e.c.norm()));
         }
-        EXPECT_LE(circumscribed_polygon_radius(e, k), e.a / std::cos(M_PI / k) + 1e-12);
+        EXPECT_LE(circumscribed_polygon_radius(e, k), e.a / std::cos(std::numbers::pi / k) + 1e-12);
         for (int s = 0; s < 50; ++s) {  // boundary points of the ellipse are inside the polygon
-            const double t = 2 * M_PI * s / 50;
+            const double t = 2 * std::numbers::pi * s / 50;
             const Vec2 q = e.c + rotate(Vec2(e.a * std::cos(t), e.b * std::sin(t)),
                                         std::cos(e.angle), std::sin(e.angle));
             ASSERT_TRUE(ellipse_contains(e, q, 1e-9));
@@ -43,7 +44,7 @@ TEST(EllipsePolygon, ContainsEllipseAndEdgesAreTangent) {
 }
 
 TEST(EllipsePolygon, ContainsTest) {
-    const Ellipse e{Vec2(1, 1), 2.0, 1.0, M_PI / 2};
+    const Ellipse e{Vec2(1, 1), 2.0, 1.0, std::numbers::pi / 2};
     EXPECT_TRUE(ellipse_contains(e, Vec2(1, 2.9)));
     EXPECT_FALSE(ellipse_contains(e, Vec2(2.9, 1)));
     EXPECT_TRUE(ellipse_contains(e, Vec2(1.9, 1)));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "matrvo/exact_contact.hpp"
@@ -141,7 +142,7 @@ TEST(ExactContact, NoSkin) {
 TEST(ExactContact, PlacePiecesRotatesAndTranslates) {
     const std::vector<Polygon> local{{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
     std::vector<Polygon> out;
-    place_pieces(local, Pose{Vec2(5, 5), M_PI / 2}, out);
+    place_pieces(local, Pose{Vec2(5, 5), std::numbers::pi / 2}, out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_NEAR((out[0][1] - Vec2(5, 7)).norm(), 0.0, 1e-12);
     EXPECT_NEAR((out[0][2] - Vec2(4, 7)).norm(), 0.0, 1e-12);

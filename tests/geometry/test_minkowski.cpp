@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -29,7 +30,7 @@ template <typename Hull>
 void expect_valid_sum(const Hull& m, const std::vector<Circle>& b, const std::vector<Circle>& a,
                       int trial) {
     for (int i = 0; i < 360; ++i) {
-        const double ang = 2.0 * M_PI * (i + 0.5) / 360;
+        const double ang = 2.0 * std::numbers::pi * (i + 0.5) / 360;
         const Vec2 n(std::cos(ang), std::sin(ang));
         ASSERT_NEAR(m.support(n), brute_support(b, n) + brute_support(a, -n), 1e-9) << trial;
     }
@@ -83,7 +84,7 @@ TEST(Minkowski, TupleFastPathMatchesBruteForce) {
 // (then only the support function must agree, as the zero-length edges may fall differently).
 TEST(Minkowski, TupleHullDifferenceMatchesGeneralMerge) {
     std::mt19937 rng(4242);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi);
     int exact = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         auto b = random_circles(rng, 2, trial % 4 == 0);
@@ -91,7 +92,7 @@ TEST(Minkowski, TupleHullDifferenceMatchesGeneralMerge) {
         if (trial % 17 == 0) b[1] = b[0];
         if (trial % 19 == 0) a[1] = a[0];
         if (trial % 5 == 0) {  // A a rotated / reflected copy of B: parallel edges
-            const double t = trial % 10 == 0 ? M_PI : ang(rng);
+            const double t = trial % 10 == 0 ? std::numbers::pi : ang(rng);
             const Vec2 o(ang(rng), ang(rng));
             for (int k = 0; k < 2; ++k)
                 a[k] = {rotate(b[k].c, std::cos(t), std::sin(t)) + o, b[k].r};
@@ -134,7 +135,7 @@ TEST(Minkowski, ContainsPointDifferences) {
         const Circle& c1 = cs[rng() % cs.size()];
         const Circle& c2 = cs[rng() % cs.size()];
         auto disc = [&](const Circle& c) {
-            const double a = 2 * M_PI * u(rng), r = c.r * std::sqrt(u(rng));
+            const double a = 2 * std::numbers::pi * u(rng), r = c.r * std::sqrt(u(rng));
             return Vec2(c.c + r * Vec2(std::cos(a), std::sin(a)));
         };
         const double w = u(rng);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace matrvo {
@@ -20,10 +21,10 @@ int orientation_i128(i128 ax, i128 ay, i128 bx, i128 by, i128 cx, i128 cy) {
 // By hand: (1, 0) turned a quarter turn about the origin lands on (0, 1): it moved by (-1, 1);
 // (2, 1) turned half a turn lands on (-2, -1): it moved by (-4, -2). No turn, no move.
 TEST(Swing, KnownAnswers) {
-    const Vec2 a = swing(Vec2(1, 0), 0.0, 0.5 * M_PI);
+    const Vec2 a = swing(Vec2(1, 0), 0.0, 0.5 * std::numbers::pi);
     EXPECT_NEAR(a.x(), -1.0, 1e-15);
     EXPECT_NEAR(a.y(), 1.0, 1e-15);
-    const Vec2 b = swing(Vec2(2, 1), 0.3, 0.3 + M_PI);
+    const Vec2 b = swing(Vec2(2, 1), 0.3, 0.3 + std::numbers::pi);
     EXPECT_NEAR((b - Vec2(-2 * (2 * std::cos(0.3) - std::sin(0.3)),
                           -2 * (2 * std::sin(0.3) + std::cos(0.3))))
                     .norm(),

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -57,8 +58,8 @@ TEST(SupportEnvelope, TwoEqualCirclesHaveTwoArcsAtTheTangentNormals) {
     const std::vector<Circle> c{{Vec2(-1, 0), 0.5}, {Vec2(1, 0), 0.5}};
     const auto env = support_envelope(c);
     ASSERT_EQ(env.size(), 2u);
-    EXPECT_NEAR(env[0].begin, M_PI / 2, 1e-12);
-    EXPECT_NEAR(env[1].begin, 3 * M_PI / 2, 1e-12);
+    EXPECT_NEAR(env[0].begin, std::numbers::pi / 2, 1e-12);
+    EXPECT_NEAR(env[1].begin, 3 * std::numbers::pi / 2, 1e-12);
 }
 
 TEST(OriginDepth, KnownAnswers) {
@@ -94,7 +95,7 @@ TEST(OriginDepth, MatchesDenseSamplingOnRandomHulls) {
         double lip = 0.0;
         for (const Circle& x : c) lip = std::max(lip, x.c.norm());
         EXPECT_LE(exact, sampled + 1e-12);
-        EXPECT_GE(exact, sampled - lip * M_PI / samples - 1e-12);
+        EXPECT_GE(exact, sampled - lip * std::numbers::pi / samples - 1e-12);
     }
 }
 
@@ -162,26 +163,26 @@ TEST(SweptTuple, ContainsEveryRotationInTheInterval) {
         const Circle a{Vec2(u(rng), u(rng)), ur(rng)};
         const Circle b{Vec2(u(rng), u(rng)), ur(rng)};
         const double a0 = ua(rng);
-        const double width = trial % 4 == 0 ? 2.5 : M_PI / 36 * (1 + trial % 3);
+        const double width = trial % 4 == 0 ? 2.5 : std::numbers::pi / 36 * (1 + trial % 3);
         check_swept(a, b, a0, a0 + width, 1 + trial % 3, rng);
     }
 }
 
 TEST(SweptTuple, PivotCircleStaysAndSmallCircleGrowsBySagitta) {
     const Circle big{Vec2(1, 0), 1.0}, small{Vec2(4, 0), 0.5};
-    const auto s = swept_tuple(big, small, 0.0, M_PI / 36, 1);
+    const auto s = swept_tuple(big, small, 0.0, std::numbers::pi / 36, 1);
     ASSERT_EQ(s.size(), 3u);
     EXPECT_EQ(s[0].c, big.c);
     EXPECT_EQ(s[0].r, big.r);
-    const double sag = 3.0 * (1 - std::cos(M_PI / 72));
+    const double sag = 3.0 * (1 - std::cos(std::numbers::pi / 72));
     EXPECT_NEAR(s[1].r, 0.5 + sag, 1e-11);
-    EXPECT_NEAR(s[2].c.y(), 3.0 * std::sin(M_PI / 36), 1e-12);
+    EXPECT_NEAR(s[2].c.y(), 3.0 * std::sin(std::numbers::pi / 36), 1e-12);
 }
 
 // The check above can fail: a copy rotated past the interval's end by one more bin sticks out.
 TEST(SweptTuple, CopyOutsideTheIntervalIsNotContained) {
     const Circle big{Vec2(0, 0), 0.8}, small{Vec2(3.5, 0), 0.6};
-    const double a1 = M_PI / 36;
+    const double a1 = std::numbers::pi / 36;
     const auto s = swept_tuple(big, small, 0.0, a1, 1);
     const double t = 2 * a1;
     EXPECT_FALSE(hull_contains_circle(s, {rotate(small.c, std::cos(t), std::sin(t)), small.r}));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -49,7 +50,7 @@ TEST(WidthTable, MatchesBruteForceOnRandomCircleSets) {
         const WidthTable t(c);
         double bmin = 1e300, bmax = -1e300;
         for (int k = 0; k < 3600; ++k) {
-            const double psi = (2 * M_PI) * (k + 0.5) / 3600;
+            const double psi = (2 * std::numbers::pi) * (k + 0.5) / 3600;
             const double b = brute_width(c, psi);
             bmin = std::min(bmin, b);
             bmax = std::max(bmax, b);
@@ -86,12 +87,12 @@ TEST(WidthTable, FromCtmatUsesTupleCircles) {
     m.tuples = {{0, 1}};  // circle 2 is not part of any tuple
     const WidthTable t(m);
     EXPECT_NEAR(t.width(0.0), 1.0, 1e-12);
-    EXPECT_NEAR(t.width(M_PI / 2), 3.0, 1e-12);
+    EXPECT_NEAR(t.width(std::numbers::pi / 2), 3.0, 1e-12);
 }
 
 // Smallest |delta| with width(psi - delta) <= clearance, by scanning delta on a fine grid.
 double brute_fit(const std::vector<Circle>& c, double psi, double clearance, double step) {
-    for (double m = 0.0; m <= M_PI / 2 + step; m += step)
+    for (double m = 0.0; m <= std::numbers::pi / 2 + step; m += step)
         for (double delta : {m, -m})
             if (brute_width(c, psi - delta) <= clearance) return delta;
     return NAN;
@@ -99,7 +100,7 @@ double brute_fit(const std::vector<Circle>& c, double psi, double clearance, dou
 
 TEST(WidthTable, FitRotationIsTheSmallestThatFits) {
     std::mt19937 rng(9);
-    std::uniform_real_distribution<double> ua(0.0, (2 * M_PI)), uf(0.0, 1.0);
+    std::uniform_real_distribution<double> ua(0.0, (2 * std::numbers::pi)), uf(0.0, 1.0);
     int rotated = 0;
     for (int trial = 0; trial < 400; ++trial) {
         const auto c = random_circles(rng, 2 + trial % 6);
@@ -109,7 +110,7 @@ TEST(WidthTable, FitRotationIsTheSmallestThatFits) {
         const auto delta = t.fit_rotation(psi, clearance);
         ASSERT_TRUE(delta.has_value());
         EXPECT_LE(brute_width(c, psi - *delta), clearance + 1e-9);
-        EXPECT_LE(std::abs(*delta), M_PI / 2 + 1e-12);
+        EXPECT_LE(std::abs(*delta), std::numbers::pi / 2 + 1e-12);
         // No smaller rotation fits: the grid search (which only over-estimates) agrees.
         const double step = 1e-4;
         const double b = brute_fit(c, psi, clearance, step);
@@ -124,12 +125,12 @@ TEST(WidthTable, FitRotationIsTheSmallestThatFits) {
 TEST(WidthTable, NoFitBelowMinimumWidthAndNoRotationWhenItFits) {
     const std::vector<Circle> c{{Vec2(-1.5, 0), 0.4}, {Vec2(1.5, 0), 0.4}};
     const WidthTable t(c);
-    EXPECT_FALSE(t.fit_rotation(M_PI / 2, 0.79).has_value());
+    EXPECT_FALSE(t.fit_rotation(std::numbers::pi / 2, 0.79).has_value());
     EXPECT_EQ(*t.fit_rotation(0.0, 0.8), 0.0);
     // Broadside (width 3.8) in a 1.3 m gap: rotate until 0.8 + 3 |sin| = 1.3.
-    const auto d = t.fit_rotation(M_PI / 2, 1.3);
+    const auto d = t.fit_rotation(std::numbers::pi / 2, 1.3);
     ASSERT_TRUE(d.has_value());
-    EXPECT_NEAR(std::abs(*d), M_PI / 2 - std::asin(0.5 / 3.0), 1e-12);
+    EXPECT_NEAR(std::abs(*d), std::numbers::pi / 2 - std::asin(0.5 / 3.0), 1e-12);
 }
 
 }  // namespace

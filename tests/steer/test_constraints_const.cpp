@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <thread>
 #include <vector>
 
@@ -31,7 +32,7 @@ std::vector<AgentId> fill(Simulation& sim) {
         const double side = i < 5 ? -1.0 : 1.0;
         d.position = Vec2(-4.0 + 2.0 * (i % 5), 1.5 * side);
         d.goal = Vec2(d.position.x() + 0.3, -d.position.y());
-        d.heading = side < 0 ? M_PI / 2 : -M_PI / 2;
+        d.heading = side < 0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
         d.heading_policy = i % 2 ? HeadingPolicy::velocity : HeadingPolicy::fixed;
         ids.push_back(sim.add_agent(d));
     }

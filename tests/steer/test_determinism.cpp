@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -21,16 +22,16 @@ std::vector<AgentDef> ring_scene(int n) {
     const char* names[] = {"sedan", "pedestrian", "bicycle", "l_robot", "bus", "wheelchair"};
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-    const double radius = 5.0 * n / (2 * M_PI) + 8.0;
+    const double radius = 5.0 * n / (2 * std::numbers::pi) + 8.0;
     std::vector<AgentDef> out;
     for (int i = 0; i < n; ++i) {
-        const double ang = 2 * M_PI * i / n;
+        const double ang = 2 * std::numbers::pi * i / n;
         AgentDef d;
         d.shape = test::shape(names[i % 6]);
         d.position =
             Vec2(radius * std::cos(ang) + jitter(rng), radius * std::sin(ang) + jitter(rng));
         d.goal = -d.position;
-        d.heading = ang + M_PI;
+        d.heading = ang + std::numbers::pi;
         const HeadingPolicy policies[] = {HeadingPolicy::fixed, HeadingPolicy::velocity,
                                           HeadingPolicy::fit};
         d.heading_policy = policies[i % 3];

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "steer/ervo_table.hpp"
@@ -39,7 +40,8 @@ TEST(ErvoTable, EntriesContainExactSumForEveryAngleInTheirBin) {
             const Ellipse wa = to_world(ea, pa, ha), wb = to_world(eb, pb, hb);
             double worst_excess = 0.0;
             for (int i = 0; i < 720; ++i) {
-                const Vec2 n(std::cos(i * M_PI / 360), std::sin(i * M_PI / 360));
+                const Vec2 n(std::cos(i * std::numbers::pi / 360),
+                             std::sin(i * std::numbers::pi / 360));
                 // M = B (+) (-A) of the world ellipses: h(n) = h_B(n) + h_A(-n).
                 const double exact = ellipse_support(wb, n) + ellipse_support(wa, -n);
                 ASSERT_GE(m.support(n), exact - 1e-9) << pair << " " << s;
@@ -56,9 +58,9 @@ TEST(ErvoTable, EntriesContainExactSumForEveryAngleInTheirBin) {
 TEST(ErvoTable, BinsTileTheTurn) {
     const ErvoTable t(Ellipse{Vec2::Zero(), 2, 1, 0}, Ellipse{Vec2::Zero(), 1, 0.5, 0});
     EXPECT_EQ(t.bin_of(0.0), 0);
-    EXPECT_EQ(t.bin_of(2 * M_PI - 1e-9), t.bins() - 1);
+    EXPECT_EQ(t.bin_of(2 * std::numbers::pi - 1e-9), t.bins() - 1);
     EXPECT_EQ(t.bin_of(-1e-9), t.bins() - 1);
-    EXPECT_EQ(t.bin_of(4 * M_PI + 0.5 * t.bin_width()), 0);
+    EXPECT_EQ(t.bin_of(4 * std::numbers::pi + 0.5 * t.bin_width()), 0);
     EXPECT_GT(t.memory_bytes(), 0u);
 }
 

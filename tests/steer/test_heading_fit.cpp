@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -83,8 +84,9 @@ TEST(HeadingFit, TurnsBroadsideAgentToFitADoor) {
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
     a.width = &cap.width;
-    a.position = Vec2(1, 0);                // the turned tip reaches x = 2.9, 0.1 short of the wall
-    a.heading = a.rest_heading = M_PI / 2;  // broadside to +x travel: width 3.8 > 1.3 > 0.8
+    a.position = Vec2(1, 0);  // the turned tip reaches x = 2.9, 0.1 short of the wall
+    a.heading = a.rest_heading =
+        std::numbers::pi / 2;  // broadside to +x travel: width 3.8 > 1.3 > 0.8
     a.velocity = Vec2(1, 0);
     HeadingFitParams params;
     HeadingFitScratch scratch;
@@ -97,8 +99,8 @@ TEST(HeadingFit, TurnsBroadsideAgentToFitADoor) {
     }
     EXPECT_NEAR(r.clearance, 1.3, 1e-12);
     // Smallest turn with 0.8 + 3 |sin(psi)| <= 1.3 - margin.
-    const double want = M_PI / 2 - std::asin((1.3 - params.margin - 0.8) / 3.0);
-    EXPECT_NEAR(std::abs(r.target - M_PI / 2), want, 1e-9);
+    const double want = std::numbers::pi / 2 - std::asin((1.3 - params.margin - 0.8) / 3.0);
+    EXPECT_NEAR(std::abs(r.target - std::numbers::pi / 2), want, 1e-9);
     EXPECT_NEAR(a.heading, r.target, 1e-12);
     EXPECT_LE(cap.width.width(0.0 - a.heading), 1.3 - params.margin + 1e-9);
 }
@@ -129,11 +131,11 @@ TEST(HeadingFit, ReturnsToRestHeadingOnceItFits) {
     a.tuple_c1 = cap.c1;
     a.width = &cap.width;
     a.heading = 0.2;
-    a.rest_heading = M_PI / 2;
+    a.rest_heading = std::numbers::pi / 2;
     a.velocity = Vec2(1, 0);
     HeadingFitScratch s;
     const auto r = heading_fit(a, std::vector<FitPiece>{}, 0.1, {}, s);
-    EXPECT_EQ(r.target, M_PI / 2);
+    EXPECT_EQ(r.target, std::numbers::pi / 2);
     EXPECT_NEAR(r.heading, 0.3, 1e-12);
 }
 
@@ -149,9 +151,9 @@ TEST(HeadingFit, AgentsMeetingInACorridorTurnToTheirSlimmest) {
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
     a.width = &cap.width;
-    a.heading = a.rest_heading = M_PI / 2;  // broadside: 3.8 m fits the empty corridor
-    a.velocity = Vec2::Zero();              // stopped by the other agent ...
-    a.travel = Vec2(1.2, 0);                // ... but it wants to go this way
+    a.heading = a.rest_heading = std::numbers::pi / 2;  // broadside: 3.8 m fits the empty corridor
+    a.velocity = Vec2::Zero();                          // stopped by the other agent ...
+    a.travel = Vec2(1.2, 0);                            // ... but it wants to go this way
     HeadingFitScratch s;
     HeadingFitResult r;
     for (int step = 0; step < 40; ++step) {
@@ -164,7 +166,7 @@ TEST(HeadingFit, AgentsMeetingInACorridorTurnToTheirSlimmest) {
     // Once the other has gone, the agent turns back to its rest heading.
     pieces.pop_back();
     for (int step = 0; step < 40; ++step) a.heading = heading_fit(a, pieces, 0.1, {}, s).heading;
-    EXPECT_NEAR(a.heading, M_PI / 2, 1e-12);
+    EXPECT_NEAR(a.heading, std::numbers::pi / 2, 1e-12);
 }
 
 // Neighbours in all four diagonal quadrants: any turn of the broadside capsule hits one.
@@ -179,7 +181,7 @@ TEST(HeadingFit, TurnTowardANeighbourIsReducedOrRefusedAndStaysClear) {
     a.tuple_c0 = cap.c0;
     a.tuple_c1 = cap.c1;
     a.width = &cap.width;
-    a.heading = a.rest_heading = M_PI / 2;
+    a.heading = a.rest_heading = std::numbers::pi / 2;
     a.velocity = Vec2(0.01, 0);
     ASSERT_GT(exact_separation(cap, a.position, a.heading, pieces), 0.0);
     HeadingFitParams params;
@@ -316,7 +318,7 @@ int hallway(HeadingPolicy policy, Method method, double& min_separation, bool& p
     d.goal_radius = 1.0;
     d.max_turn_rate = 0.8;
     d.heading_policy = policy;
-    d.heading = M_PI / 2;
+    d.heading = std::numbers::pi / 2;
     d.position = Vec2(-12, 0);
     d.goal = Vec2(12, 0);
     const AgentId a = sim.add_agent(d);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <vector>
@@ -110,7 +111,7 @@ double brute_lp3(const std::vector<HalfPlane>& ls, size_t no, double r) {
 }
 
 HalfPlane random_line(std::mt19937& rng, double spread) {
-    std::uniform_real_distribution<double> u(-spread, spread), a(0, 2 * M_PI);
+    std::uniform_real_distribution<double> u(-spread, spread), a(0, 2 * std::numbers::pi);
     const double t = a(rng);
     return {Vec2(u(rng), u(rng)), Vec2(std::cos(t), std::sin(t))};
 }
@@ -163,7 +164,7 @@ TEST(Lp2d, MatchesBruteForceOptimum) {
 
 TEST(Lp2d, DirectionModeFindsFurthestPoint) {
     std::mt19937 rng(2);
-    std::uniform_real_distribution<double> a(0, 2 * M_PI);
+    std::uniform_real_distribution<double> a(0, 2 * std::numbers::pi);
     for (int trial = 0; trial < 2000; ++trial) {
         std::vector<HalfPlane> ls;
         for (int i = 0; i < 1 + trial % 6; ++i) ls.push_back(random_line(rng, 1.5));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <vector>
 
@@ -16,10 +17,10 @@ void ring(Simulation& sim, int n) {
     for (int i = 0; i < n; ++i) {
         AgentDef d;
         d.shape = test::shape(i % 3 == 2 ? "bus" : "sedan");
-        const double a = 2 * M_PI * i / n;
-        d.position = Vec2(3.0 * n * std::cos(a), 3.0 * n * std::sin(a)) / M_PI;
+        const double a = 2 * std::numbers::pi * i / n;
+        d.position = Vec2(3.0 * n * std::cos(a), 3.0 * n * std::sin(a)) / std::numbers::pi;
         d.goal = -d.position;
-        d.heading = a + M_PI;
+        d.heading = a + std::numbers::pi;
         sim.add_agent(d);
     }
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -105,7 +106,7 @@ TEST(MinkowskiTable, EntriesAreTightAndStoredInHullOrder) {
         const double rho = (c1.c - c2.c).norm();  // B = tuple (1, 2): only one circle moves
         const double slack = 2 * rho * std::sin(table.bin_width() / 2) + 1e-9;
         for (int k = 0; k < 180; ++k) {
-            const Vec2 n(std::cos(k * M_PI / 90), std::sin(k * M_PI / 90));
+            const Vec2 n(std::cos(k * std::numbers::pi / 90), std::sin(k * std::numbers::pi / 90));
             EXPECT_LE(support(as_vector(h), n), support(exact, n) + slack);
         }
         // The stored normals are the tangent normals between consecutive circles: both circles
@@ -147,13 +148,13 @@ TEST(MinkowskiTable, WrongBinDoesNotContainTheSum) {
 
 TEST(MinkowskiTable, BinsSharingAndMemory) {
     MinkowskiTableOptions o;
-    o.bin = M_PI / 18;
+    o.bin = std::numbers::pi / 18;
     MinkowskiTable table(o);
     EXPECT_EQ(table.bins(), 36);
     EXPECT_EQ(table.bin_of(0.0), 0);
     EXPECT_EQ(table.bin_of(-1e-12), 35);
     EXPECT_EQ(table.bin_of(kTwoPi + 0.01), 0);
-    EXPECT_EQ(table.bin_of(M_PI / 18 * 3.5), 3);
+    EXPECT_EQ(table.bin_of(std::numbers::pi / 18 * 3.5), 3);
     std::mt19937 rng(1);
     table.add_shape(random_ctmat(rng, 2));
     const std::size_t one = table.entry_count();
@@ -182,7 +183,7 @@ TEST(MinkowskiTable, ShippedShapesContainExactSums) {
     MinkowskiTable table;
     for (const Ctmat& s : shapes) table.add_shape(s);
     std::mt19937 rng(8);
-    std::uniform_real_distribution<double> uh(-M_PI, M_PI), up(-15, 15);
+    std::uniform_real_distribution<double> uh(-std::numbers::pi, std::numbers::pi), up(-15, 15);
     for (int trial = 0; trial < 4000; ++trial) {
         const int sa = trial % 4, sb = (trial / 4) % 4;
         const int ta = static_cast<int>(rng() % shapes[sa].tuples.size());
@@ -223,7 +224,7 @@ TEST(MatrvoPre, EncountersReachGoalsWithoutExactOverlap) {
             a.position = Vec2(-s, crossing ? 0.0 : 0.5);
             a.goal = Vec2(s, crossing ? 0.0 : 0.5);
             b.position = crossing ? Vec2(0, -s - 1.0) : Vec2(s, -0.5);
-            b.heading = crossing ? M_PI / 2 : M_PI;
+            b.heading = crossing ? std::numbers::pi / 2 : std::numbers::pi;
             b.goal = crossing ? Vec2(0, s) : Vec2(-s, -0.5);
             a.goal_radius = b.goal_radius = 0.3;
             const AgentId ia = sim.add_agent(a), ib = sim.add_agent(b);
@@ -266,7 +267,8 @@ TEST(MatrvoPre, LinesMatchMatrvoUpToTheBin) {
     // Directions within half a 5 degree bin (1 - cos 2.5 deg = 9.5e-4), offsets within 3 cm/s
     // (measured: at most 0.46 degrees and 5 mm/s for this pair).
     for (std::size_t i = 0; i < exact.size(); ++i) {
-        EXPECT_NEAR(exact[i].direction.dot(pre[i].direction), 1.0, 1 - std::cos(2.5 * M_PI / 180));
+        EXPECT_NEAR(exact[i].direction.dot(pre[i].direction), 1.0,
+                    1 - std::cos(2.5 * std::numbers::pi / 180));
         // Signed offset of the lines' points across the exact line.
         EXPECT_NEAR(cross(exact[i].direction, pre[i].point - exact[i].point), 0.0, 0.03);
     }
@@ -284,7 +286,7 @@ struct PrePair {
 };
 
 PrePair random_pre_pair(std::mt19937& rng, int trial) {
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), off(-1.0, 1.0);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), off(-1.0, 1.0);
     PrePair p;
     p.a.shape = test::shape(trial % 2 ? "sedan" : "l_robot");
     p.b.shape = test::shape(trial % 3 ? "sedan" : "bus");
@@ -409,7 +411,8 @@ TEST(MatrvoPre, LinesSupportAnObstacleContainingTheExactOne) {
 // overlap), for both agents.
 TEST(MatrvoPre, WhereTheEntryContainsTheOriginTheLineIsExact) {
     std::mt19937 rng(17);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), uf(0.0, 1.0), uv(-2.0, 2.0);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), uf(0.0, 1.0),
+        uv(-2.0, 2.0);
     using ShapePair = std::pair<const ShapeModel*, const ShapeModel*>;
     std::map<ShapePair, std::unique_ptr<MinkowskiTable>> tables;
     int entry_only = 0, both = 0;
@@ -493,7 +496,8 @@ namespace {
 // one from the same circles with their hull rebuilt from scratch.
 TEST(MinkowskiTable, LookedUpNormalsAreTheHullsOwn) {
     std::mt19937 rng(5);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), up(-8, 8), uv(-2, 2);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), up(-8, 8),
+        uv(-2, 2);
     const ShapeModel& sedan = *test::shape("sedan");
     const ShapeModel& bus = *test::shape("bus");
     MinkowskiTable table;

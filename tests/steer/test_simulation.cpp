@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "test_simulation_util.hpp"
@@ -135,7 +136,7 @@ TEST(SimulationHeading, VelocityPolicyTurnsAtMostMaxTurnRate) {
     sim.step(0.1);
     EXPECT_NEAR(sim.heading(a), 0.05, 1e-12);
     for (int i = 0; i < 100; ++i) sim.step(0.1);
-    EXPECT_NEAR(sim.heading(a), M_PI / 2, 1e-9);
+    EXPECT_NEAR(sim.heading(a), std::numbers::pi / 2, 1e-9);
     // Fixed policy: the heading never changes.
     d.heading_policy = HeadingPolicy::fixed;
     d.position = Vec2(100, 0);
@@ -172,7 +173,7 @@ TEST(SimulationHeading, VelocityPolicyTurnIsSweepChecked) {
                 ASSERT_FALSE(test::outlines_overlap(sim, a, b)) << "step " << i;
             }
         }
-        const double turned = std::abs(std::remainder(sim.heading(a) - h0, 2 * M_PI));
+        const double turned = std::abs(std::remainder(sim.heading(a) - h0, 2 * std::numbers::pi));
         if (neighbour) {
             EXPECT_LT(turned, 0.5 - 1e-9);  // held back by the check
         } else {
@@ -289,10 +290,10 @@ TEST(SimulationStepping, ExternalIntegrationMatchesStep) {
         for (int i = 0; i < 12; ++i) {
             AgentDef d;
             d.shape = test::shape(names[i % 4]);
-            const double a = 2 * M_PI * i / 12;
+            const double a = 2 * std::numbers::pi * i / 12;
             d.position = Vec2(15 * std::cos(a), 15 * std::sin(a));
             d.goal = -d.position;
-            d.heading = a + M_PI;
+            d.heading = a + std::numbers::pi;
             d.heading_policy = HeadingPolicy::velocity;
             ids.push_back(sim.add_agent(d));
         }

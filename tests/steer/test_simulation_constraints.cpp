@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <thread>
 #include <vector>
 
@@ -20,10 +21,10 @@ void fill(Simulation& sim, std::vector<AgentId>& ids) {
     for (int i = 0; i < 12; ++i) {
         AgentDef d;
         d.shape = test::shape(names[i % 6]);
-        const double a = 2 * M_PI * i / 12;
+        const double a = 2 * std::numbers::pi * i / 12;
         d.position = Vec2(14 * std::cos(a), 14 * std::sin(a));
         d.goal = -d.position;
-        d.heading = a + M_PI;
+        d.heading = a + std::numbers::pi;
         ids.push_back(sim.add_agent(d));
     }
 }

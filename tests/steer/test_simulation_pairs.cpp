@@ -4,6 +4,7 @@
 // not with the proxies the methods steer with).
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <string>
 #include <tuple>
 
@@ -54,14 +55,14 @@ TEST_P(TwoAgents, ReachGoalsWithoutExactOverlap) {
             a.position = Vec2(-s, 0.5);
             a.goal = Vec2(s, 0.5);
             b.position = Vec2(s, -0.5);
-            b.heading = M_PI;
+            b.heading = std::numbers::pi;
             b.goal = Vec2(-s, -0.5);
             break;
         case Encounter::crossing:
             a.position = Vec2(-s, 0);
             a.goal = Vec2(s, 0);
             b.position = Vec2(0, -s - 1.0);  // not mirror-symmetric (see head_on)
-            b.heading = M_PI / 2;
+            b.heading = std::numbers::pi / 2;
             b.goal = Vec2(0, s);
             break;
         case Encounter::overtaking:

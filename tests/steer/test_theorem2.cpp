@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -67,14 +68,15 @@ std::vector<Tuple> random_agent(std::mt19937& rng, const Vec2& pos, double headi
 }
 
 Vec2 random_velocity(std::mt19937& rng, double max_speed) {
-    std::uniform_real_distribution<double> a(0, 2 * M_PI), s(0, 1);
+    std::uniform_real_distribution<double> a(0, 2 * std::numbers::pi), s(0, 1);
     const double t = a(rng);
     return max_speed * std::sqrt(s(rng)) * Vec2(std::cos(t), std::sin(t));
 }
 
 TEST(Theorem2, FeasibleVelocitiesNeverCollideWithinHorizon) {
     std::mt19937 rng(2018);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), dist(2.0, 9.0), w(0.2, 2.0);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), dist(2.0, 9.0),
+        w(0.2, 2.0);
     const double tau = 4.0, dt = 0.1, max_speed = 2.0;
     LpScratch scratch;
     int feasible = 0, checked_pairs = 0, unconstrained_collisions = 0;
@@ -128,7 +130,8 @@ TEST(Theorem2, FeasibleVelocitiesNeverCollideWithinHorizon) {
 
 TEST(Theorem2, ObstacleSegmentsAreNeverCrossedWhenFeasible) {
     std::mt19937 rng(77);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), u(-6, 6), len(0.5, 5.0);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), u(-6, 6),
+        len(0.5, 5.0);
     const double tau_obst = 2.0, dt = 0.1, max_speed = 2.0;
     LpScratch scratch;
     int feasible = 0, unconstrained_hits = 0;

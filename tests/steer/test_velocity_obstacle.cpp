@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -61,7 +62,7 @@ double brute_vo_signed_distance(const CircleHullView& m, const Vec2& v, double t
         return h <= 0.0 ? v.dot(n) - h / tau : v.dot(n) - 1e4 * h;
     };
     const int dirs = 4096;
-    const double step = 2 * M_PI / dirs;
+    const double step = 2 * std::numbers::pi / dirs;
     double best = -1e300, best_a = 0;
     for (int i = 0; i < dirs; ++i) {
         const double x = g(step * i);
@@ -193,7 +194,8 @@ TEST(VelocityObstacle, CollisionCaseExactlyWhenTheOriginIsInM) {
 // on random poses, overlapping pairs included.
 TEST(VelocityObstacle, WorldTupleHullPathMatchesGeneralPath) {
     std::mt19937 rng(77);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), off(-8, 8), vel(-3, 3);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), off(-8, 8),
+        vel(-3, 3);
     int overlapping = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         Circle la[2] = {random_circle(rng, 1.0), random_circle(rng, 1.0)};
@@ -371,7 +373,8 @@ TEST(VelocityObstacle, NearlyTouchingShapesGiveFiniteConstraints) {
     // Gaps from -1e-6 to 1e-6 (dense crowds): finite planes, unit normals, and an approaching
     // relative velocity is never permitted.
     std::mt19937 rng(43);
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI), g(-1e-6, 1e-6), vel(-2, 2);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), g(-1e-6, 1e-6),
+        vel(-2, 2);
     for (int trial = 0; trial < 5000; ++trial) {
         const Circle a0 = random_circle(rng, 1.0), a1 = random_circle(rng, 1.0);
         Circle b0 = random_circle(rng, 1.0), b1 = random_circle(rng, 1.0);
@@ -404,7 +407,7 @@ TEST(VelocityObstacle, NearlyTouchingShapesGiveFiniteConstraints) {
 
 TEST(VelocityObstacle, BoundingDiscAndSkipTest) {
     std::mt19937 rng(31);
-    std::uniform_real_distribution<double> ang(0, 2 * M_PI);
+    std::uniform_real_distribution<double> ang(0, 2 * std::numbers::pi);
     for (int trial = 0; trial < 2000; ++trial) {
         const Circle c0 = random_circle(rng, 2.0), c1 = random_circle(rng, 2.0);
         const Circle d = tuple_bounding_disc(c0, c1);

@@ -18,6 +18,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
@@ -47,11 +48,11 @@ Scenario ring_of(const std::string& shape, const Vec2& d) {
     s.params.liveness.enabled = false;
     constexpr int n = 8;
     for (int k = 0; k < n; ++k) {
-        const double a = 2.0 * M_PI * k / n;
+        const double a = 2.0 * std::numbers::pi * k / n;
         const Vec2 u(std::cos(a), std::sin(a));
         ScenarioAgent ag;
         ag.shape = shape;
-        ag.heading = a + M_PI;  // facing the centre
+        ag.heading = a + std::numbers::pi;  // facing the centre
         const Vec2 off = rotate(d, std::cos(ag.heading), std::sin(ag.heading));  // R(heading) d
         ag.position = 15.0 * u - off;
         ag.goal = -15.0 * u - off;

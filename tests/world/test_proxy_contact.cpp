@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "world/proxy_contact.hpp"
@@ -13,7 +14,8 @@ namespace {
 double brute_min_support(const std::vector<Circle>& cs) {
     double best = 1e300;
     for (int k = 0; k < 200000; ++k) {
-        const Vec2 u(std::cos(2 * M_PI * k / 200000), std::sin(2 * M_PI * k / 200000));
+        const Vec2 u(std::cos(2 * std::numbers::pi * k / 200000),
+                     std::sin(2 * std::numbers::pi * k / 200000));
         double m = -1e300;
         for (const Circle& c : cs) m = std::max(m, c.c.dot(u) + c.r);
         best = std::min(best, m);
@@ -68,7 +70,7 @@ bool in_ellipse(const Ellipse& e, const Vec2& p) {
 bool brute_ellipses_overlap(const Ellipse& a, const Ellipse& b) {
     if (in_ellipse(a, b.c) || in_ellipse(b, a.c)) return true;
     for (int k = 0; k < 400; ++k) {
-        const double t = 2 * M_PI * k / 400;
+        const double t = 2 * std::numbers::pi * k / 400;
         for (const auto& [e, f] : {std::pair{a, b}, std::pair{b, a}}) {
             const Vec2 p = e.c + rotate(Vec2(e.a * std::cos(t), e.b * std::sin(t)),
                                         std::cos(e.angle), std::sin(e.angle));
@@ -90,7 +92,8 @@ Ellipse moved(Ellipse e, const Vec2& d) {
 
 TEST(ProxyContact, EllipseSweepBracketedByBruteForce) {
     std::mt19937_64 rng(23);
-    std::uniform_real_distribution<double> pos(-5, 5), vel(-1, 1), ax(0.3, 2.0), ang(-M_PI, M_PI);
+    std::uniform_real_distribution<double> pos(-5, 5), vel(-1, 1), ax(0.3, 2.0),
+        ang(-std::numbers::pi, std::numbers::pi);
     int yes = 0, no = 0;
     for (int trial = 0; trial < 200; ++trial) {
         Ellipse a{Vec2(pos(rng), pos(rng)), ax(rng), 0, ang(rng)};

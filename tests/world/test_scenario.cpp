@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "matrvo/generators.hpp"
 #include "matrvo/input_error.hpp"
@@ -85,7 +86,7 @@ TEST(Scenario, DoublesRoundTripBitExactly) {
     ScenarioAgent a;
     a.shape = "pedestrian";
     a.position = Vec2(std::nextafter(1.0, 2.0), -1.0 / 3.0);
-    a.heading = M_PI / 7;
+    a.heading = std::numbers::pi / 7;
     a.goal = Vec2(1e-300, 12345.678901234567);
     s.agents.push_back(a);
     const Scenario back = parse_scenario(scenario_to_json(s), "mem");

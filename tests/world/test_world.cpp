@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "matrvo/audit.hpp"
 #include "matrvo/input_error.hpp"
@@ -47,7 +48,8 @@ TEST(World, BodiesStartAtTheScenarioPoses) {
     ASSERT_EQ(w.agent_count(), sc.agents.size());
     for (std::size_t i = 0; i < w.agent_count(); ++i) {
         EXPECT_NEAR((w.pose(i).position - sc.agents[i].position).norm(), 0.0, 1e-5);
-        EXPECT_NEAR(std::remainder(w.pose(i).angle - sc.agents[i].heading, 2 * M_PI), 0.0, 1e-6);
+        EXPECT_NEAR(std::remainder(w.pose(i).angle - sc.agents[i].heading, 2 * std::numbers::pi),
+                    0.0, 1e-6);
         // The exact pieces cover the outline's area.
         double area = 0.0;
         for (const Polygon& p : w.local_pieces(i))
@@ -84,11 +86,12 @@ TEST(World, TheOriginMovesAtTheSteeringVelocityWhileTheBodyTurns) {
         // float32 body state: 1e-5 m and 1e-5 rad at these magnitudes.
         EXPECT_NEAR((after.position - (before.position + v * dt)).norm(), 0.0, 1e-4)
             << "tick " << t;
-        EXPECT_NEAR(std::remainder(after.angle - heading, 2 * M_PI), 0.0, 1e-4) << "tick " << t;
+        EXPECT_NEAR(std::remainder(after.angle - heading, 2 * std::numbers::pi), 0.0, 1e-4)
+            << "tick " << t;
         // The reported velocity is the origin's too (over the step; nothing touched the body).
         EXPECT_NEAR((w.velocity(0) - v).norm(), 0.0, 1e-3) << "tick " << t;
-        max_turn =
-            std::max(max_turn, std::abs(std::remainder(after.angle - before.angle, 2 * M_PI)));
+        max_turn = std::max(
+            max_turn, std::abs(std::remainder(after.angle - before.angle, 2 * std::numbers::pi)));
     }
     EXPECT_GT(max_turn, 0.05);        // the body did turn at speed (0.1 rad a tick at most)
     EXPECT_GT(w.pose(0).angle, 1.0);  // most of the way from east to north
@@ -148,7 +151,7 @@ LoadedScenario thin_pair(double gap) {
     ScenarioAgent b = a;
     b.position = Vec2(8, 0.3 + gap);
     b.goal = Vec2(-8, 0.3 + gap);
-    b.heading = M_PI;
+    b.heading = std::numbers::pi;
     s.agents = {a, b};
     return prepare_scenario(s, d / "thin_pair.json", kShapes);
 }
