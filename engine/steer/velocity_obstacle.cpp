@@ -43,19 +43,20 @@ bool disc_legs(const Circle& c, Legs& legs) {
 // with h < 0 form one open arc (empty when the origin is in M), entered counter-clockwise at the
 // left leg's normal and left at the right leg's, so the visible segments are one cyclic run
 // k1..k2: the left leg touches circle k1 (its own normals go from h >= 0 to h < 0), the right
-// leg circle k2 + 1. No segment visible: the arc lies in one circle's normals, the circle whose
-// normal interval holds -c (the direction to the origin); every segment visible: in the one
-// circle whose interval exceeds a half-turn. Only the tangent circles need a square root.
+// leg circle k2 + 1 (run_first and run_after below). No segment visible: the arc lies in one
+// circle's normals, the circle whose normal interval holds -c (the direction to the origin); every
+// segment visible: in the one circle whose interval exceeds a half-turn. Only the tangent circles
+// need a square root.
 template <int kSize>
 bool cone_legs(const CircleHullView& m, Legs& legs, Front& front) {
     const int size = kSize > 0 ? kSize : m.size;
-    int k1 = -1, k2 = -1, visible = 0, runs = 0;
+    int run_first = -1, run_after = -1, visible = 0, runs = 0;
     bool prev = m.circle[size - 1].c.dot(m.normal[size - 1]) + m.circle[size - 1].r < 0.0;
     for (int k = 0; k < size; ++k) {
         const bool vis = m.circle[k].c.dot(m.normal[k]) + m.circle[k].r < 0.0;
         visible += vis;
-        if (vis && !prev) k1 = k, ++runs;
-        if (!vis && prev) k2 = k;  // segment k - 1 ends the run
+        if (vis && !prev) run_first = k, ++runs;
+        if (!vis && prev) run_after = k;  // segment k - 1 ends the run
         prev = vis;
     }
     int kl = -1, kr = -1;
@@ -73,9 +74,9 @@ bool cone_legs(const CircleHullView& m, Legs& legs, Front& front) {
     } else {
         // Rounding can split the run when the origin nearly touches M: the collision case.
         if (runs != 1) return false;
-        kl = k1;
-        kr = k2;  // the circle after the run's last segment
-        front = {k1, (k2 - k1 + size) % size + 1};
+        kl = run_first;
+        kr = run_after;  // the circle after the run's last segment
+        front = {run_first, (run_after - run_first + size) % size + 1};
     }
     if (kl == kr) {
         if (!disc_legs(m.circle[kl], legs)) return false;
@@ -156,31 +157,17 @@ Best nearest_on_cone(const CircleHullView& m, const Legs& legs, const Front& fro
     return best;
 }
 
-}  // namespace
-
-VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt) {
+// vo_nearest for a hull of exactly kSize circles (0: any size, at least two).
+template <int kSize>
+VoNearest vo_nearest_sized(const CircleHullView& m, const Vec2& v, double tau, double dt) {
     VoNearest r;
     Legs legs{};
     Front front;
-    if (m.size == 0) return r;
-    bool outside = false;
-    switch (m.size) {
-        case 1:
-            outside = disc_legs(m.circle[0], legs);
-            break;
-        case 2:
-            outside = cone_legs<2>(m, legs, front);
-            break;
-        case 3:
-            outside = cone_legs<3>(m, legs, front);
-            break;
-        case 4:
-            outside = cone_legs<4>(m, legs, front);
-            break;
-        default:
-            outside = cone_legs<0>(m, legs, front);
-            break;
-    }
+    bool outside;
+    if constexpr (kSize == 1)
+        outside = disc_legs(m.circle[0], legs);
+    else
+        outside = cone_legs<kSize>(m, legs, front);
     if (!outside) {
         // Already overlapping (0 in M): as ORCA, leave M / dt, i.e. separate within one step.
         r.overlapping = true;
@@ -192,28 +179,30 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     }
     // Work in M's scale: tau VO is the union of s M for s >= 1, and v maps to v tau.
     const Vec2 p = v * tau;
-    Best b;
-    switch (m.size) {
-        case 1:
-            b = nearest_on_cone<1>(m, legs, front, p);
-            break;
-        case 2:
-            b = nearest_on_cone<2>(m, legs, front, p);
-            break;
-        case 3:
-            b = nearest_on_cone<3>(m, legs, front, p);
-            break;
-        case 4:
-            b = nearest_on_cone<4>(m, legs, front, p);
-            break;
-        default:
-            b = nearest_on_cone<0>(m, legs, front, p);
-            break;
-    }
+    const Best b = nearest_on_cone<kSize>(m, legs, front, p);
     r.u = b.q / tau - v;
     r.normal = b.n;
     r.inside = (p - b.q).dot(b.n) <= 0.0;
     return r;
+}
+
+}  // namespace
+
+VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt) {
+    switch (m.size) {
+        case 0:
+            return VoNearest{};
+        case 1:
+            return vo_nearest_sized<1>(m, v, tau, dt);
+        case 2:
+            return vo_nearest_sized<2>(m, v, tau, dt);
+        case 3:
+            return vo_nearest_sized<3>(m, v, tau, dt);
+        case 4:
+            return vo_nearest_sized<4>(m, v, tau, dt);
+        default:
+            return vo_nearest_sized<0>(m, v, tau, dt);
+    }
 }
 
 VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt) {
