@@ -49,11 +49,20 @@ void agent_lines(const LineRules& rules, const ConstraintFrame& f, std::uint32_t
 
 std::size_t step_lines(const LineRules& rules, const ConstraintFrame& f, StepFrame& frame,
                        std::uint32_t a, LineScratch& w) {
+    frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
+    return chosen_step_lines(rules, f, frame, a, w, nullptr);
+}
+
+std::size_t chosen_step_lines(const LineRules& rules, const ConstraintFrame& f,
+                              const StepFrame& frame, std::uint32_t a, LineScratch& w,
+                              const PairVos* pairs) {
     w.lines.clear();
     obstacle_lines(rules.method, f, a, w.cs, w.lines);
     const std::size_t n_obst = w.lines.size();
-    frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
-    agent_lines(rules, f, a, frame.neighbours(a), w.cs, w.lines);
+    if (pairs)
+        pairs->agent_lines(f, frame, a, rules.reach_tau, w.lines);
+    else
+        agent_lines(rules, f, a, frame.neighbours(a), w.cs, w.lines);
     return n_obst;
 }
 

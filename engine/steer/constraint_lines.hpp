@@ -10,6 +10,7 @@
 #include "steer/constraints_frame.hpp"
 #include "steer/minkowski_table.hpp"
 #include "steer/neighbour_grid.hpp"
+#include "steer/pair_vos.hpp"
 
 namespace matrvo {
 
@@ -45,5 +46,11 @@ void agent_lines(const LineRules& rules, const ConstraintFrame& f, std::uint32_t
 // view). Returns the number of obstacle lines.
 std::size_t step_lines(const LineRules& rules, const ConstraintFrame& f, StepFrame& frame,
                        std::uint32_t a, LineScratch& w);
+
+// The same for neighbours already chosen in `frame`; with `pairs` (laid out and computed for this
+// step: pair_vos.hpp) the agent lines are read from the shared pair VOs, the same lines.
+std::size_t chosen_step_lines(const LineRules& rules, const ConstraintFrame& f,
+                              const StepFrame& frame, std::uint32_t a, LineScratch& w,
+                              const PairVos* pairs);
 
 }  // namespace matrvo

@@ -110,6 +110,12 @@ inline double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std:
     return f.speed_bound[a] + f.speed_bound[b];
 }
 
+// ORCA's disc of agent a in the world frame: it shares its centre with the agent's bound
+// (ShapeKind::bound is centred on it).
+inline Circle world_disc(const ConstraintFrame& f, std::uint32_t a) {
+    return Circle{f.bound[a].c, f.kinds[f.kind[a]].model->disc.r};
+}
+
 // The velocity-obstacle query of agent a against neighbour b: current velocities, the agents'
 // horizon, the time step for the collision case, and a's share of the avoidance effort.
 // Inline, as max_relative_speed: both run once per neighbour pair.

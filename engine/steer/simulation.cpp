@@ -64,6 +64,7 @@ struct Simulation::Impl {
     KindTables tables;
 
     StepFrame frame;  // of the last compute_velocities
+    PairVos pairs;    // the pair VOs of the last compute_velocities (orca, matrvo)
 
     std::unique_ptr<ThreadPool> pool;
     std::vector<WorkerScratch> scratch;
@@ -183,7 +184,8 @@ struct Simulation::Impl {
     void solve_agent(const LineRules& r, const ConstraintFrame& f, std::uint32_t a,
                      WorkerScratch& w) {
         std::vector<HalfPlane>& lines = w.line.lines;
-        const std::size_t n_obst = step_lines(r, f, frame, a, w.line);
+        const std::size_t n_obst =
+            chosen_step_lines(r, f, frame, a, w.line, PairVos::shares(r.method) ? &pairs : nullptr);
         const std::span<const std::uint32_t> near = frame.neighbours(a);
         const double vmax = frame.max_speed[a];
         const Vec2& pref = frame.pref[a];
@@ -226,6 +228,21 @@ struct Simulation::Impl {
         // Per-worker counters, summed after the join (no shared writes in the loop).
         for (WorkerScratch& w : scratch)
             w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
+        // Neighbours first, then (orca, matrvo) every pair's VO once for both agents, then each
+        // agent's program: three passes, each writing only its own agents' entries.
+        pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
+            WorkerScratch& w = scratch[wi];
+            for (std::size_t i = begin; i < end; ++i)
+                frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
+                                        w.line.neighbours);
+        });
+        if (PairVos::shares(r.method)) {
+            pairs.lay_out(r.method, frame);
+            pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
+                for (std::size_t i = begin; i < end; ++i)
+                    pairs.compute_owned(f, frame, static_cast<std::uint32_t>(i), r.reach_tau);
+            });
+        }
         pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
             WorkerScratch& w = scratch[wi];
             for (std::size_t i = begin; i < end; ++i)
@@ -492,7 +509,7 @@ MemoryUse Simulation::memory_use() const {
     const Impl& m = *impl_;
     MemoryUse u;
     u.agent_bytes = m.agents.slot_count() * sizeof(AgentSlot) + m.frame.memory_bytes() +
-                    m.live.memory_bytes() + held_bytes(m.live_in);
+                    m.pairs.memory_bytes() + m.live.memory_bytes() + held_bytes(m.live_in);
     for (const WorkerScratch& w : m.scratch)
         u.agent_bytes +=
             held_bytes(w.line.neighbours, w.line.lines, w.lp.projected, w.heading.turn_rates);

@@ -248,22 +248,36 @@ HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
     return half_plane_from(q.v_a, vo_nearest(m, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
 
+VoNearest disc_pair_vo(const Circle& a, const Circle& b, const Vec2& v, double tau, double dt) {
+    return disc_vo_nearest(b.c - a.c, a.r + b.r, v, tau, dt);
+}
+
+VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, const Circle& b1,
+                        const Vec2& v, double tau, double dt) {
+    TupleSum m;
+    tuple_minkowski_difference(b0, b1, a0, a1, m);
+    return vo_nearest(m.view(), v, tau, dt);
+}
+
+VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2& v, double tau,
+                             double dt) {
+    TupleSum m;
+    tuple_hull_difference(b, a, m);
+    return vo_nearest(m.view(), v, tau, dt);
+}
+
 HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
-    return half_plane_from(q.v_a, disc_vo_nearest(b.c - a.c, a.r + b.r, q.v_a - q.v_b, q.tau, q.dt),
-                           q.share);
+    return half_plane_from(q.v_a, disc_pair_vo(a, b, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
 
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
                                 const Circle& b1, const VoQuery& q) {
-    TupleSum m;
-    tuple_minkowski_difference(b0, b1, a0, a1, m);
-    return hull_half_plane(m.view(), q);
+    return half_plane_from(q.v_a, tuple_pair_vo(a0, a1, b0, b1, q.v_a - q.v_b, q.tau, q.dt),
+                           q.share);
 }
 
 HalfPlane tuple_hull_pair_half_plane(const TupleHull& a, const TupleHull& b, const VoQuery& q) {
-    TupleSum m;
-    tuple_hull_difference(b, a, m);
-    return hull_half_plane(m.view(), q);
+    return half_plane_from(q.v_a, tuple_hull_pair_vo(a, b, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
 
 HalfPlane obstacle_segment_half_plane(const Circle& a0, const Circle& a1, const Vec2& p,

@@ -1,0 +1,105 @@
+#include "steer/pair_vos.hpp"
+
+#include <algorithm>
+
+#include "steer/velocity_obstacle.hpp"
+
+namespace matrvo {
+
+int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
+    const std::span<const std::uint32_t> near = frame.neighbours(b);
+    for (std::size_t k = 0; k < near.size(); ++k)
+        if (near[k] == a) return static_cast<int>(k);
+    return -1;
+}
+
+bool PairVos::shares(Method method) {
+    return method == Method::orca || method == Method::matrvo;
+}
+
+void PairVos::lay_out(Method method, const StepFrame& frame) {
+    method_ = method;
+    max_neighbours_ = frame.max_neighbours;
+    std::size_t need = frame.size() * max_neighbours_;
+    max_tuples_ = 1;
+    if (method == Method::matrvo) {
+        for (std::size_t a = 0; a < frame.size(); ++a)
+            max_tuples_ =
+                std::max<std::size_t>(max_tuples_, frame.tuple_begin[a + 1] - frame.tuple_begin[a]);
+        need = (frame.size() == 0 ? 0 : frame.tuple_begin[frame.size()]) * max_neighbours_ *
+               max_tuples_;
+    }
+    if (entries_.size() < need) entries_.resize(need);
+}
+
+std::size_t PairVos::tuples(const ConstraintFrame& f, std::uint32_t a) const {
+    return method_ == Method::matrvo ? f.tuple_begin[a + 1] - f.tuple_begin[a] : 1;
+}
+
+std::size_t PairVos::block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const {
+    if (method_ != Method::matrvo) return a * max_neighbours_ + k;
+    return (f.tuple_begin[a] * max_neighbours_ + k * tuples(f, a)) * max_tuples_;
+}
+
+void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
+                            double reach_tau) {
+    const std::span<const std::uint32_t> near = frame.neighbours(a);
+    for (std::size_t k = 0; k < near.size(); ++k) {
+        const std::uint32_t b = near[k];
+        if (b < a && neighbour_slot(frame, b, a) >= 0) continue;  // b computes it
+        const double vmax = max_relative_speed(f, a, b);
+        if (!can_meet(f.bound[a], f.bound[b], vmax, reach_tau)) continue;
+        const Vec2 v = f.vel[a] - f.vel[b];
+        Entry* e = &entries_[block(f, a, k)];
+        if (method_ != Method::matrvo) {
+            const VoNearest r = disc_pair_vo(world_disc(f, a), world_disc(f, b), v, f.tau, f.dt);
+            *e = Entry{r.u, r.normal, true};
+            continue;
+        }
+        // The loops and skips of ctmat_agent_lines, entry (i, j) at i * T_b + j.
+        const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
+        const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];
+        const bool single = (a1 - a0 == 1) && (b1 - b0 == 1);
+        for (std::uint32_t i = a0; i < a1; ++i)
+            for (std::uint32_t j = b0; j < b1; ++j, ++e) {
+                e->line = single || can_meet(f.tbound[i], f.tbound[j], vmax, f.tau);
+                if (!e->line) continue;
+                const VoNearest r =
+                    f.thull.empty()
+                        ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
+                        : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
+                e->u = r.u;
+                e->normal = r.normal;
+            }
+    }
+}
+
+void PairVos::agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
+                          double reach_tau, std::vector<HalfPlane>& out) const {
+    const std::span<const std::uint32_t> near = frame.neighbours(a);
+    const std::size_t ta = tuples(f, a);
+    for (std::size_t k = 0; k < near.size(); ++k) {
+        const std::uint32_t b = near[k];
+        if (!can_meet(f.bound[a], f.bound[b], max_relative_speed(f, a, b), reach_tau)) continue;
+        const double share = responsibility_share(f.responsibility[a], f.responsibility[b]);
+        const std::size_t tb = tuples(f, b);
+        const int kb = b < a ? neighbour_slot(frame, b, a) : -1;
+        if (kb < 0) {
+            const Entry* e = &entries_[block(f, a, k)];
+            for (std::size_t n = 0; n < ta * tb; ++n)
+                if (e[n].line)
+                    out.push_back(half_plane_from(f.vel[a], VoNearest{e[n].u, e[n].normal}, share));
+            continue;
+        }
+        // b's entries are (j, i) at j * T_a + i, for B against A: negated, they are A's.
+        const Entry* e = &entries_[block(f, b, static_cast<std::size_t>(kb))];
+        for (std::size_t i = 0; i < ta; ++i)
+            for (std::size_t j = 0; j < tb; ++j) {
+                const Entry& x = e[j * ta + i];
+                if (x.line)
+                    out.push_back(half_plane_from(f.vel[a], VoNearest{-x.u, -x.normal}, share));
+            }
+    }
+}
+
+}  // namespace matrvo

@@ -1,0 +1,61 @@
+#pragma once
+// Each neighbour pair's velocity obstacles computed once per step for both agents (orca and
+// matrvo). The VO of B seen from A and that of A seen from B are point reflections of each other:
+// M_BA = -M_AB and v_BA = -v_AB, and every operation from the inputs to the nearest point is odd
+// in them (differences, products of two negated factors, square roots of squares, comparisons
+// of such), so the nearest point of one is the negated nearest point of the other bit for bit
+// (tests/steer/test_pair_vos.cpp). When b is among a's neighbours and a among b's, the agent with
+// the smaller index computes the pair and the other reads the negated answer; each agent still
+// makes its own line through its own velocity with its own share, so the lines, the programs and
+// the trajectories are exactly those of building every pair twice.
+//
+// Use per step: StepFrame::choose_neighbours for every agent, lay_out, compute_owned for every
+// agent (any order, any thread: each writes only its own pairs), then agent_lines for every
+// agent. Methods whose pair VOs come from tables (ervo, matrvo-pre) keep building each side.
+#include <cstdint>
+#include <vector>
+
+#include "matrvo/half_plane.hpp"
+#include "matrvo/method.hpp"
+#include "steer/constraints_frame.hpp"
+
+namespace matrvo {
+
+class PairVos {
+  public:
+    // Whether `method` computes its pair VOs exactly from the world-frame shapes (orca, matrvo).
+    static bool shares(Method method);
+
+    // Sizes the store for the agents and neighbours of `frame` (grows once, then reused).
+    void lay_out(Method method, const StepFrame& frame);
+
+    // The pairs of agent a that a owns (see above), at horizon f.tau; `reach_tau` is the horizon
+    // of the skip test (LineRules::reach_tau).
+    void compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
+                       double reach_tau);
+
+    // a's lines against its neighbours, in the order and with the skips of agent_lines().
+    void agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
+                     double reach_tau, std::vector<HalfPlane>& out) const;
+
+    std::size_t memory_bytes() const { return entries_.capacity() * sizeof(Entry); }
+
+  private:
+    struct Entry {
+        Vec2 u = Vec2::Zero();
+        Vec2 normal = Vec2::UnitX();
+        bool line = false;  // false: the pair's skip test dropped this tuple pair
+    };
+    // First entry of a's block for its k-th neighbour: room for T_a x max_tuples entries.
+    std::size_t block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const;
+    std::size_t tuples(const ConstraintFrame& f, std::uint32_t a) const;
+
+    Method method_ = Method::matrvo;
+    std::size_t max_neighbours_ = 0, max_tuples_ = 1;
+    std::vector<Entry> entries_;
+};
+
+// The slot of a in b's neighbour list, or -1 (b's list as chosen this step).
+int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a);
+
+}  // namespace matrvo
