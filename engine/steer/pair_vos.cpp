@@ -14,30 +14,25 @@ int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
 }
 
 bool PairVos::shares(Method method) {
-    return method == Method::orca || method == Method::matrvo;
+    return method == Method::matrvo;
 }
 
-void PairVos::lay_out(Method method, const StepFrame& frame) {
-    method_ = method;
+void PairVos::lay_out(const StepFrame& frame) {
     max_neighbours_ = frame.max_neighbours;
-    std::size_t need = frame.size() * max_neighbours_;
     max_tuples_ = 1;
-    if (method == Method::matrvo) {
-        for (std::size_t a = 0; a < frame.size(); ++a)
-            max_tuples_ =
-                std::max<std::size_t>(max_tuples_, frame.tuple_begin[a + 1] - frame.tuple_begin[a]);
-        need = (frame.size() == 0 ? 0 : frame.tuple_begin[frame.size()]) * max_neighbours_ *
-               max_tuples_;
-    }
+    for (std::size_t a = 0; a < frame.size(); ++a)
+        max_tuples_ =
+            std::max<std::size_t>(max_tuples_, frame.tuple_begin[a + 1] - frame.tuple_begin[a]);
+    const std::size_t tuples = frame.size() == 0 ? 0 : frame.tuple_begin[frame.size()];
+    const std::size_t need = tuples * max_neighbours_ * max_tuples_;
     if (entries_.size() < need) entries_.resize(need);
 }
 
-std::size_t PairVos::tuples(const ConstraintFrame& f, std::uint32_t a) const {
-    return method_ == Method::matrvo ? f.tuple_begin[a + 1] - f.tuple_begin[a] : 1;
+std::size_t PairVos::tuples(const ConstraintFrame& f, std::uint32_t a) {
+    return f.tuple_begin[a + 1] - f.tuple_begin[a];
 }
 
 std::size_t PairVos::block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const {
-    if (method_ != Method::matrvo) return a * max_neighbours_ + k;
     return (f.tuple_begin[a] * max_neighbours_ + k * tuples(f, a)) * max_tuples_;
 }
 
@@ -51,11 +46,6 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
         if (!can_meet(f.bound[a], f.bound[b], vmax, reach_tau)) continue;
         const Vec2 v = f.vel[a] - f.vel[b];
         Entry* e = &entries_[block(f, a, k)];
-        if (method_ != Method::matrvo) {
-            const VoNearest r = disc_pair_vo(world_disc(f, a), world_disc(f, b), v, f.tau, f.dt);
-            *e = Entry{r.u, r.normal, true};
-            continue;
-        }
         // The loops and skips of ctmat_agent_lines, entry (i, j) at i * T_b + j.
         const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
         const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];

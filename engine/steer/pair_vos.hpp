@@ -1,9 +1,9 @@
 #pragma once
-// Each neighbour pair's velocity obstacles computed once per step for both agents (orca and
-// matrvo). The VO of B seen from A and that of A seen from B are point reflections of each other:
-// M_BA = -M_AB and v_BA = -v_AB, and every operation from the inputs to the nearest point is odd
-// in them (differences, products of two negated factors, square roots of squares, comparisons
-// of such), so the nearest point of one is the negated nearest point of the other bit for bit
+// Each neighbour pair's velocity obstacles computed once per step for both agents (matrvo). The VO
+// of B seen from A and that of A seen from B are point reflections of each other: M_BA = -M_AB and
+// v_BA = -v_AB, and every operation from the inputs to the nearest point is odd in them
+// (differences, products of two negated factors, square roots of squares, comparisons of such), so
+// the nearest point of one is the negated nearest point of the other bit for bit
 // (tests/steer/test_pair_vos.cpp). When b is among a's neighbours and a among b's, the agent with
 // the smaller index computes the pair and the other reads the negated answer; each agent still
 // makes its own line through its own velocity with its own share, so the lines, the programs and
@@ -11,7 +11,9 @@
 //
 // Use per step: StepFrame::choose_neighbours for every agent, lay_out, compute_owned for every
 // agent (any order, any thread: each writes only its own pairs), then agent_lines for every
-// agent. Methods whose pair VOs come from tables (ervo, matrvo-pre) keep building each side.
+// agent. Methods whose pair VOs come from tables (ervo, matrvo-pre) keep building each side, and
+// so does orca: its closed-form disc pair (about 40 ns) costs no more than finding and reading
+// the partner's answer, and sharing measured 10-15 % slower (docs/performance.md).
 #include <cstdint>
 #include <vector>
 
@@ -23,11 +25,11 @@ namespace matrvo {
 
 class PairVos {
   public:
-    // Whether `method` computes its pair VOs exactly from the world-frame shapes (orca, matrvo).
+    // Whether `method` steers through the shared pair VOs (matrvo).
     static bool shares(Method method);
 
-    // Sizes the store for the agents and neighbours of `frame` (grows once, then reused).
-    void lay_out(Method method, const StepFrame& frame);
+    // Sizes the store for the agents, tuples and neighbours of `frame` (grows once, then reused).
+    void lay_out(const StepFrame& frame);
 
     // The pairs of agent a that a owns (see above), at horizon f.tau; `reach_tau` is the horizon
     // of the skip test (LineRules::reach_tau).
@@ -48,9 +50,8 @@ class PairVos {
     };
     // First entry of a's block for its k-th neighbour: room for T_a x max_tuples entries.
     std::size_t block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const;
-    std::size_t tuples(const ConstraintFrame& f, std::uint32_t a) const;
+    static std::size_t tuples(const ConstraintFrame& f, std::uint32_t a);
 
-    Method method_ = Method::matrvo;
     std::size_t max_neighbours_ = 0, max_tuples_ = 1;
     std::vector<Entry> entries_;
 };

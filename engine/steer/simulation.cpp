@@ -64,7 +64,7 @@ struct Simulation::Impl {
     KindTables tables;
 
     StepFrame frame;  // of the last compute_velocities
-    PairVos pairs;    // the pair VOs of the last compute_velocities (orca, matrvo)
+    PairVos pairs;    // the pair VOs of the last compute_velocities (matrvo)
 
     std::unique_ptr<ThreadPool> pool;
     std::vector<WorkerScratch> scratch;
@@ -181,11 +181,12 @@ struct Simulation::Impl {
 
     // The new velocity and heading of dense agent a: the program of its lines, then the
     // fallback heuristics (liveness.hpp), then its heading policy.
-    void solve_agent(const LineRules& r, const ConstraintFrame& f, std::uint32_t a,
+    void solve_agent(const LineRules& r, const ConstraintFrame& f, std::uint32_t a, bool shared,
                      WorkerScratch& w) {
         std::vector<HalfPlane>& lines = w.line.lines;
-        const std::size_t n_obst =
-            chosen_step_lines(r, f, frame, a, w.line, PairVos::shares(r.method) ? &pairs : nullptr);
+        // With the shared pair VOs the neighbours were chosen in a pass before; else here.
+        const std::size_t n_obst = shared ? chosen_step_lines(r, f, frame, a, w.line, &pairs)
+                                          : step_lines(r, f, frame, a, w.line);
         const std::span<const std::uint32_t> near = frame.neighbours(a);
         const double vmax = frame.max_speed[a];
         const Vec2& pref = frame.pref[a];
@@ -228,16 +229,18 @@ struct Simulation::Impl {
         // Per-worker counters, summed after the join (no shared writes in the loop).
         for (WorkerScratch& w : scratch)
             w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
-        // Neighbours first, then (orca, matrvo) every pair's VO once for both agents, then each
-        // agent's program: three passes, each writing only its own agents' entries.
-        pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
-            WorkerScratch& w = scratch[wi];
-            for (std::size_t i = begin; i < end; ++i)
-                frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
-                                        w.line.neighbours);
-        });
-        if (PairVos::shares(r.method)) {
-            pairs.lay_out(r.method, frame);
+        // matrvo: the neighbours first, then every pair's VO once for both agents, then each
+        // agent's program (pair_vos.hpp); each pass writes only its own agents' entries. The
+        // other methods choose the neighbours and build the lines agent by agent, in one pass.
+        const bool shared = PairVos::shares(r.method);
+        if (shared) {
+            pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
+                WorkerScratch& w = scratch[wi];
+                for (std::size_t i = begin; i < end; ++i)
+                    frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
+                                            w.line.neighbours);
+            });
+            pairs.lay_out(frame);
             pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
                 for (std::size_t i = begin; i < end; ++i)
                     pairs.compute_owned(f, frame, static_cast<std::uint32_t>(i), r.reach_tau);
@@ -246,7 +249,7 @@ struct Simulation::Impl {
         pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
             WorkerScratch& w = scratch[wi];
             for (std::size_t i = begin; i < end; ++i)
-                solve_agent(r, f, static_cast<std::uint32_t>(i), w);
+                solve_agent(r, f, static_cast<std::uint32_t>(i), shared, w);
         });
         stats = StepStats{};
         stats.agents = n;

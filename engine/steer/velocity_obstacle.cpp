@@ -248,10 +248,6 @@ HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
     return half_plane_from(q.v_a, vo_nearest(m, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
 
-VoNearest disc_pair_vo(const Circle& a, const Circle& b, const Vec2& v, double tau, double dt) {
-    return disc_vo_nearest(b.c - a.c, a.r + b.r, v, tau, dt);
-}
-
 VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, const Circle& b1,
                         const Vec2& v, double tau, double dt) {
     TupleSum m;
@@ -267,7 +263,8 @@ VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2&
 }
 
 HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
-    return half_plane_from(q.v_a, disc_pair_vo(a, b, q.v_a - q.v_b, q.tau, q.dt), q.share);
+    return half_plane_from(q.v_a, disc_vo_nearest(b.c - a.c, a.r + b.r, q.v_a - q.v_b, q.tau, q.dt),
+                           q.share);
 }
 
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,

@@ -47,10 +47,10 @@ struct VoQuery {
     double share = 0.5;  // responsibility of A (1 for static obstacles)
 };
 
-// The nearest points of the pair VOs below, before the responsibility split (relative velocity
-// v = v_A - v_B). Swapping A and B negates u and normal bit for bit (every operation on the way
-// is odd in the inputs), which lets a pair be computed once for both agents (pair_vos.hpp).
-VoNearest disc_pair_vo(const Circle& a, const Circle& b, const Vec2& v, double tau, double dt);
+// The nearest points of the tuple-pair VOs below, before the responsibility split (relative
+// velocity v = v_A - v_B). Swapping A and B negates u and normal bit for bit (every operation on
+// the way is odd in the inputs), which lets a pair be computed once for both agents
+// (pair_vos.hpp).
 VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, const Circle& b1,
                         const Vec2& v, double tau, double dt);
 VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2& v, double tau,

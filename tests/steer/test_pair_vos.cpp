@@ -48,18 +48,15 @@ TEST(PairVos, SwappingThePairNegatesTheNearestPointBitForBit) {
         expect_negated(h, tuple_hull_pair_vo(hb, ha, -v, 3.0, 0.1), it);
         expect_negated(tuple_pair_vo(a0, a1, b0, b1, v, 3.0, 0.1),
                        tuple_pair_vo(b0, b1, a0, a1, -v, 3.0, 0.1), it);
-        expect_negated(disc_pair_vo(a0, b0, v, 3.0, 0.1), disc_pair_vo(b0, a0, -v, 3.0, 0.1), it);
         if (HasFailure()) return;
     }
     EXPECT_GT(overlapping, 1000);  // the collision case is exercised
 }
 
-class SharedPairs : public ::testing::TestWithParam<Method> {};
-
 // 240 agents of six shapes (1-3 tuples each) scattered in a 60 m square with random velocities
 // and headings, 6 neighbours each, so that some neighbour pairs are mutual and some one-sided.
-TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
-    const Method method = GetParam();
+TEST(PairVos, SharedLinesEqualTheLinesBuiltAgentByAgent) {
+    const Method method = Method::matrvo;
     const char* names[] = {"sedan", "pedestrian", "bicycle", "l_robot", "bus", "wheelchair"};
     ShapeKinds kinds;
     std::vector<std::uint32_t> kind_of;
@@ -90,8 +87,7 @@ TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
         frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
 
     PairVos pairs;
-    ASSERT_TRUE(PairVos::shares(method));
-    pairs.lay_out(method, frame);
+    pairs.lay_out(frame);
     for (std::uint32_t a = 0; a < n; ++a) pairs.compute_owned(f, frame, a, rules.reach_tau);
 
     std::size_t mutual = 0, one_sided = 0, lines = 0;
@@ -113,16 +109,11 @@ TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
         }
         if (HasFailure()) return;
     }
-    // Both kinds of pair occur, and (matrvo) agents have several tuple pairs per neighbour.
+    // Both kinds of pair occur, and agents have several tuple pairs per neighbour.
     EXPECT_GT(mutual, n);
     EXPECT_GT(one_sided, n / 10);
-    if (method == Method::matrvo) {
-        EXPECT_GT(lines, 2 * (mutual + one_sided));
-    }
+    EXPECT_GT(lines, 2 * (mutual + one_sided));
 }
-
-INSTANTIATE_TEST_SUITE_P(Methods, SharedPairs, ::testing::Values(Method::orca, Method::matrvo),
-                         [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace
 }  // namespace matrvo
