@@ -517,6 +517,13 @@ std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir,
                                       const CorpusOptions& options) {
     if (options.count < 1) throw InputError("", "--count", "must be >= 1");
     std::error_code ec;
+    // A corpus goes into a new or empty directory: writing over an older one would replace its
+    // scenes and leave those beyond the new count behind, under an index that no longer lists
+    // them.
+    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec))
+        throw InputError(dir.string(), "",
+                         "directory is not empty; write a corpus into a new or empty directory "
+                         "(nothing was changed)");
     fs::create_directories(dir / "shapes", ec);
     if (ec) throw InputError(dir.string(), "", "cannot create directory: " + ec.message());
     return Builder(dir, options).run();

@@ -117,6 +117,37 @@ TEST(Corpus, RefusesAnUnwritableDirectoryAndABadCount) {
     EXPECT_EQ(slurp(file), "x");  // untouched
 }
 
+// Into a directory that holds anything (an older corpus, a user's file): an error naming the
+// directory, and every file in it as it was; an empty directory is fine.
+TEST(Corpus, RefusesANonEmptyDirectoryAndChangesNothing) {
+    const fs::path dir = fs::path(MATRVO_TEST_TMP) / "corpus_not_empty";
+    fs::remove_all(dir);
+    const auto first = write_corpus(dir, options(3, 4));
+    ASSERT_EQ(first.size(), 4u);
+    const std::string index = slurp(dir / "corpus.json");
+    const std::string scene = slurp(dir / first[0].file);
+    try {
+        write_corpus(dir, options(4, 2));
+        ADD_FAILURE() << "a non-empty directory was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("not empty"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(slurp(dir / "corpus.json"), index);
+    EXPECT_EQ(slurp(dir / first[0].file), scene);
+    const fs::path other = fs::path(MATRVO_TEST_TMP) / "corpus_user_dir";
+    fs::remove_all(other);
+    fs::create_directories(other);
+    std::ofstream(other / "notes.txt") << "mine";
+    EXPECT_THROW(write_corpus(other, options(1, 2)), InputError);
+    EXPECT_EQ(slurp(other / "notes.txt"), "mine");
+    EXPECT_FALSE(fs::exists(other / "corpus.json"));
+    const fs::path empty = fs::path(MATRVO_TEST_TMP) / "corpus_empty_dir";
+    fs::remove_all(empty);
+    fs::create_directories(empty);
+    EXPECT_EQ(write_corpus(empty, options(1, 2)).size(), 2u);
+}
+
 // ---- the CI subset ------------------------------------------------------------------------
 
 struct KnownJam {

@@ -37,7 +37,8 @@ struct CorpusEntry {
 std::vector<std::string> corpus_families();
 
 // Writes the corpus into `dir` (created if missing; files written atomically) and returns the
-// index it also writes to dir/corpus.json. Throws InputError on an unwritable directory.
+// index it also writes to dir/corpus.json. Throws InputError on an unwritable directory and on
+// a directory that is not empty (nothing in it is touched).
 std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir,
                                       const CorpusOptions& options);
 
