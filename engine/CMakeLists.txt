@@ -75,6 +75,7 @@ matrvo_layer(matrvo_scenario DIR scenario
   PRIVATE_DEPS $<BUILD_INTERFACE:CGAL::CGAL>)
 matrvo_layer(matrvo_world DIR world
   PUBLIC_HEADERS world.hpp audit.hpp scene_run.hpp route_planner.hpp liveness_metrics.hpp
+                 report_json.hpp
                  matrvo.hpp
   PUBLIC_DEPS matrvo_scenario box2d::box2d
   PRIVATE_DEPS $<BUILD_INTERFACE:CGAL::CGAL>)

@@ -6,6 +6,17 @@
 
 namespace matrvo {
 
+Representation own_representation(Method m) {
+    switch (m) {
+        case Method::orca:
+            return Representation::disc;
+        case Method::ervo:
+            return Representation::ellipse;
+        default:
+            return Representation::ctmat;
+    }
+}
+
 std::string_view representation_name(Representation r) {
     switch (r) {
         case Representation::disc:

@@ -18,6 +18,7 @@
 #include "matrvo/audit.hpp"
 #include "matrvo/input_error.hpp"
 #include "matrvo/limits.hpp"
+#include "matrvo/report_json.hpp"
 #include "matrvo/scenario.hpp"
 
 namespace {
@@ -47,18 +48,6 @@ std::vector<matrvo::Method> parse_methods(const std::string& list) {
     return out;
 }
 
-// The representation each method steers with (the paper's Table 1 pairs them this way).
-matrvo::Representation own_representation(matrvo::Method m) {
-    switch (m) {
-        case matrvo::Method::orca:
-            return matrvo::Representation::disc;
-        case matrvo::Method::ervo:
-            return matrvo::Representation::ellipse;
-        default:
-            return matrvo::Representation::ctmat;
-    }
-}
-
 int audit(const AuditArgs& a) {
     const auto methods = parse_methods(a.methods);
     if (a.threads < 1) throw matrvo::InputError("", "--threads", "must be >= 1");
@@ -75,44 +64,11 @@ int audit(const AuditArgs& a) {
     }
     if (plot) {
         std::vector<matrvo::Representation> steers;
-        for (matrvo::Method m : methods) steers.push_back(own_representation(m));
+        for (matrvo::Method m : methods) steers.push_back(matrvo::own_representation(m));
         matrvo::cli::plot::write_audit_plot(*plot, sc.scenario.name, results, steers);
     }
     if (a.json) {
-        nlohmann::json rows = nlohmann::json::array(), exact = nlohmann::json::object();
-        for (const auto& r : results) {
-            const std::string mname(matrvo::method_name(r.method));
-            for (matrvo::Representation rep : matrvo::kRepresentations) {
-                const auto& c = r.counts[static_cast<int>(rep)];
-                rows.push_back({{"method", mname},
-                                {"representation", std::string(matrvo::representation_name(rep))},
-                                {"own", rep == own_representation(r.method)},
-                                {"checked", c.checked},
-                                {"predicted", c.predicted},
-                                {"false_positives", c.false_positives},
-                                {"false_negatives", c.false_negatives},
-                                {"fp_ratio", c.fp_ratio()},
-                                {"overlaps", c.overlaps},
-                                {"overlap_false_positives", c.overlap_false_positives}});
-            }
-            exact[mname] = r.exact_collision_ticks;
-        }
-        nlohmann::json runs = nlohmann::json::array();
-        for (const auto& r : results)
-            runs.push_back({{"method", std::string(matrvo::method_name(r.method))},
-                            {"agents", r.agents},
-                            {"steps", r.steps},
-                            {"reached_goal", r.reached_goal},
-                            {"exact_collision_pairs", r.exact_collision_pairs},
-                            {"exact_collision_ticks", r.exact_collision_ticks},
-                            {"obstacle_collision_ticks", r.obstacle_collision_ticks},
-                            {"liveness", matrvo::cli::liveness_json(r.liveness)}});
-        std::cout << nlohmann::json{{"scenario", sc.scenario.name},
-                                    {"rows", rows},
-                                    {"exact_collisions", exact},
-                                    {"runs", runs}}
-                         .dump(2)
-                  << "\n";
+        std::cout << matrvo::audit_json(sc, results).dump(2) << "\n";
         return 0;
     }
     std::printf("audit of %s (%zu agents, %d steps, tau %.3g s)\n", sc.scenario.name.c_str(),
@@ -127,7 +83,7 @@ int audit(const AuditArgs& a) {
                         std::string(matrvo::representation_name(rep)).c_str(), c.checked,
                         c.predicted, c.false_positives, 100.0 * c.fp_ratio(), c.overlaps,
                         c.false_negatives,
-                        rep == own_representation(r.method) ? "  <- steers" : "");
+                        rep == matrvo::own_representation(r.method) ? "  <- steers" : "");
         }
     }
     std::printf("\n%-7s %10s %12s %12s %14s\n", "method", "at goal", "exact pairs", "pair-ticks",

@@ -17,6 +17,7 @@
 #include "command.hpp"
 #include "matrvo/corpus.hpp"
 #include "matrvo/input_error.hpp"
+#include "matrvo/report_json.hpp"
 #include "matrvo/scene_run.hpp"
 
 namespace {
@@ -144,7 +145,7 @@ int report(const ReportArgs& a) {
                  {"exact_collision_pairs", o.exact_collision_pairs},
                  {"exact_collision_ticks", o.exact_collision_ticks},
                  {"obstacle_collision_ticks", o.obstacle_collision_ticks},
-                 {"liveness", matrvo::cli::liveness_json(o.liveness)}});
+                 {"liveness", matrvo::liveness_json(o.liveness)}});
         }
         for (std::size_t m = 0; m < methods.size(); ++m) {
             Totals& t = tot[m];

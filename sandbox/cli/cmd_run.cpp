@@ -17,11 +17,11 @@
 #include "cli/plot_canvas.hpp"
 #include "cli/plot_run.hpp"
 #include "cli/progress.hpp"
-#include "cli/run_report.hpp"
 #include "command.hpp"
 #include "geometry/input_file.hpp"
 #include "matrvo/input_error.hpp"
 #include "matrvo/limits.hpp"
+#include "matrvo/report_json.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
 #include "world/trajectory_recorder.hpp"
@@ -101,7 +101,7 @@ int run(const RunArgs& a) {
     const matrvo::RunStats& st = world.stats();
     const double mean_ms = st.ticks ? st.total_step_ms / st.ticks : 0.0;
     if (a.json) {
-        const nlohmann::json j = matrvo::cli::run_json(sc, method, world, a.threads);
+        const nlohmann::json j = matrvo::run_json(sc, world, a.threads);
         std::cout << j.dump(2) << "\n";
     } else {
         std::cout << "scenario:          " << sc.scenario.name << " (" << a.scenario << ")\n"

@@ -16,7 +16,6 @@
 #include <thread>
 
 #include "cli/option_checks.hpp"
-#include "cli/run_report.hpp"
 #include "cli/sweep_progress.hpp"
 #include "cli/sweep_results.hpp"
 #include "cli/sweep_spec.hpp"
@@ -24,6 +23,7 @@
 #include "geometry/atomic_file.hpp"
 #include "matrvo/audit.hpp"
 #include "matrvo/limits.hpp"
+#include "matrvo/report_json.hpp"
 
 namespace {
 
@@ -100,13 +100,13 @@ json run_job(const SweepSpec& spec, std::size_t index, SceneCache& cache, const 
         audit = json::object();
         for (matrvo::Representation r : matrvo::kRepresentations)
             audit[std::string(matrvo::representation_name(r))] =
-                audit_counts_json(auditor.counts(r));
+                matrvo::audit_counts_json(auditor.counts(r));
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return {{"job", index},
             {"combination", job_combination(spec, c)},
-            {"run", run_json(*scene, method, world, 1)},
+            {"run", matrvo::run_json(*scene, world, 1)},
             {"audit", audit},
             {"timing", {{"wall_s", wall_s}, {"cpu_s", thread_cpu_seconds() - cpu0}}}};
 }

@@ -6,10 +6,6 @@
 namespace matrvo::cli {
 namespace {
 
-nlohmann::json or_null(double v) {
-    return v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 std::string fixed(double v, const char* unit = "") {
     if (v < 0.0) return "-";
     char buf[64];
@@ -18,40 +14,6 @@ std::string fixed(double v, const char* unit = "") {
 }
 
 }  // namespace
-
-nlohmann::json liveness_json(const LivenessSummary& s) {
-    return {{"agents", s.agents},
-            {"arrived", s.arrived},
-            {"complete", s.complete},
-            {"completion_time", or_null(s.completion_time)},
-            {"at_goal", s.at_goal},
-            {"stalled", s.stalled},
-            {"pushed_off", s.pushed_off},
-            {"away_at_end", s.away_at_end},
-            {"median_delay_ratio", or_null(s.median_delay_ratio)},
-            {"max_delay_ratio", or_null(s.max_delay_ratio)},
-            {"median_path_ratio", or_null(s.median_path_ratio)},
-            {"max_path_ratio", or_null(s.max_path_ratio)},
-            {"time", s.time}};
-}
-
-nlohmann::json liveness_agents_json(const LivenessTracker& t) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (std::size_t i = 0; i < t.agent_count(); ++i) {
-        const AgentLiveness a = t.agent(i);
-        rows.push_back({{"arrival_time", or_null(a.arrival_time)},
-                        {"at_goal", a.at_goal},
-                        {"time_away", a.time_away},
-                        {"longest_away", a.longest_away},
-                        {"path_length", a.path_length},
-                        {"free_flow_time", or_null(a.free_flow_time)},
-                        {"delay_ratio", or_null(a.delay_ratio)},
-                        {"path_ratio", or_null(a.path_ratio)},
-                        {"stalled", a.stalled},
-                        {"pushed_off", a.pushed_off}});
-    }
-    return rows;
-}
 
 void print_liveness(std::ostream& out, const LivenessSummary& s, const LivenessMetricParams& p) {
     out << "arrived:           " << s.arrived << "/" << s.agents

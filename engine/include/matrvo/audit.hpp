@@ -19,6 +19,9 @@ enum class Representation { disc, ellipse, ctmat, exact };
 inline constexpr std::array<Representation, 4> kRepresentations{
     Representation::disc, Representation::ellipse, Representation::ctmat, Representation::exact};
 std::string_view representation_name(Representation r);
+// The representation each method steers with (the paper's Table 1 pairs them this way): the
+// disc for orca, the ellipse for ervo, the CTMAT for matrvo and matrvo-pre.
+Representation own_representation(Method m);
 
 struct AuditCounts {
     std::size_t checked = 0;          // pair-ticks asked
