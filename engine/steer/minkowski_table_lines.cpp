@@ -17,16 +17,18 @@ bool precedes(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,
-                             std::uint32_t b, std::vector<HalfPlane>& out) {
-    const VoQuery q = agent_vo_query(f, a, b);
-    const double vmax = max_relative_speed(f, a, b);
-    const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
-    const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];
-    const bool single = (a1 - a0 == 1) && (b1 - b0 == 1);  // already tested at agent level
-    const int ka0 = table.kind(static_cast<int>(f.kind[a]), 0);
-    const int kb0 = table.kind(static_cast<int>(f.kind[b]), 0);
-    const Vec2 rel = f.pos[b] - f.pos[a];
+TablePair table_pair(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,
+                     std::uint32_t b) {
+    TablePair t;
+    t.ka0 = table.kind(static_cast<int>(f.kind[a]), 0);
+    t.kb0 = table.kind(static_cast<int>(f.kind[b]), 0);
+    t.flip = precedes(f, b, a);
+    return t;
+}
+
+VoNearest table_tuple_pair_vo(const ConstraintFrame& f, const MinkowskiTable& table,
+                              const TablePair& t, std::uint32_t a, std::uint32_t b, std::uint32_t i,
+                              std::uint32_t j, TableHull& m) {
     // ORCA's reciprocity (Theorem 2) needs a and b to avoid the same velocity obstacle, i.e. b's
     // sum to be exactly -1 times a's. The entry for (a, b) sweeps b's tuple and the entry for
     // (b, a) sweeps a's: two different over-approximations, whose half-planes can have normals
@@ -43,32 +45,40 @@ void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& tab
     // least-penetration fallback then let real outlines touch. So a pair whose entry contains
     // the origin is decided with the exact sum, as matrvo does: both agents see the same entry
     // (point reflection), so both take this branch, and the exact sums are reflections as well.
-    const bool flip = precedes(f, b, a);
-    const bool exact_hulls = !f.thull.empty();
+    const int ka = t.ka0 + static_cast<int>(i - f.tuple_begin[a]);
+    const int kb = t.kb0 + static_cast<int>(j - f.tuple_begin[b]);
+    const Vec2 rel = f.pos[b] - f.pos[a];
+    if (t.flip) {
+        table.lookup(kb, f.heading[b], f.cs[b], f.sn[b], ka, f.heading[a], f.cs[a], f.sn[a], -rel,
+                     m);
+        m.transform(-1.0, 0.0, Vec2::Zero());
+    } else {
+        table.lookup(ka, f.heading[a], f.cs[a], f.sn[a], kb, f.heading[b], f.cs[b], f.sn[b], rel,
+                     m);
+    }
+    const Vec2 v = f.vel[a] - f.vel[b];
+    // The same test that picks the collision case (no tangent legs), so nothing else does.
+    const VoNearest r = vo_nearest(m.view(), v, f.tau, f.dt);
+    if (!r.overlapping) return r;
+    return f.thull.empty() ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
+                           : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
+}
+
+void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,
+                             std::uint32_t b, std::vector<HalfPlane>& out) {
+    const VoQuery q = agent_vo_query(f, a, b);
+    const double vmax = max_relative_speed(f, a, b);
+    const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
+    const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];
+    const bool single = (a1 - a0 == 1) && (b1 - b0 == 1);  // already tested at agent level
+    const TablePair t = table_pair(f, table, a, b);
     TableHull m;
-    for (std::uint32_t i = a0; i < a1; ++i) {
+    for (std::uint32_t i = a0; i < a1; ++i)
         for (std::uint32_t j = b0; j < b1; ++j) {
             if (!single && !can_meet(f.tbound[i], f.tbound[j], vmax, f.tau)) continue;
-            const int ka = ka0 + static_cast<int>(i - a0), kb = kb0 + static_cast<int>(j - b0);
-            if (flip) {
-                table.lookup(kb, f.heading[b], f.cs[b], f.sn[b], ka, f.heading[a], f.cs[a], f.sn[a],
-                             -rel, m);
-                m.transform(-1.0, 0.0, Vec2::Zero());
-            } else {
-                table.lookup(ka, f.heading[a], f.cs[a], f.sn[a], kb, f.heading[b], f.cs[b], f.sn[b],
-                             rel, m);
-            }
-            // The same test that picks the collision case (no tangent legs), so nothing else does.
-            const VoNearest r = vo_nearest(m.view(), q.v_a - q.v_b, q.tau, q.dt);
-            if (!r.overlapping) {
-                out.push_back(half_plane_from(q.v_a, r, q.share));
-                continue;
-            }
-            out.push_back(exact_hulls
-                              ? tuple_hull_pair_half_plane(f.thull[i], f.thull[j], q)
-                              : tuple_pair_half_plane(f.t0[i], f.t1[i], f.t0[j], f.t1[j], q));
+            out.push_back(
+                half_plane_from(q.v_a, table_tuple_pair_vo(f, table, t, a, b, i, j, m), q.share));
         }
-    }
 }
 
 }  // namespace matrvo

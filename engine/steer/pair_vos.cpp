@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "steer/minkowski_table_lines.hpp"
 #include "steer/velocity_obstacle.hpp"
 
 namespace matrvo {
@@ -14,7 +15,7 @@ int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
 }
 
 bool PairVos::shares(Method method) {
-    return method == Method::matrvo;
+    return method == Method::matrvo || method == Method::matrvo_pre;
 }
 
 void PairVos::lay_out(const StepFrame& frame) {
@@ -37,8 +38,9 @@ std::size_t PairVos::block(const ConstraintFrame& f, std::uint32_t a, std::size_
 }
 
 void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
-                            double reach_tau) {
+                            double reach_tau, const MinkowskiTable* table) {
     const std::span<const std::uint32_t> near = frame.neighbours(a);
+    TableHull m;
     for (std::size_t k = 0; k < near.size(); ++k) {
         const std::uint32_t b = near[k];
         if (b < a && neighbour_slot(frame, b, a) >= 0) continue;  // b computes it
@@ -46,6 +48,7 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
         if (!can_meet(f.bound[a], f.bound[b], vmax, reach_tau)) continue;
         const Vec2 v = f.vel[a] - f.vel[b];
         Entry* e = &entries_[block(f, a, k)];
+        const TablePair tp = table ? table_pair(f, *table, a, b) : TablePair{};
         // The loops and skips of ctmat_agent_lines, entry (i, j) at i * T_b + j.
         const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
         const std::uint32_t b0 = f.tuple_begin[b], b1 = f.tuple_begin[b + 1];
@@ -55,7 +58,8 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
                 e->line = single || can_meet(f.tbound[i], f.tbound[j], vmax, f.tau);
                 if (!e->line) continue;
                 const VoNearest r =
-                    f.thull.empty()
+                    table ? table_tuple_pair_vo(f, *table, tp, a, b, i, j, m)
+                    : f.thull.empty()
                         ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
                         : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
                 e->u = r.u;

@@ -1,5 +1,6 @@
 #pragma once
-// Each neighbour pair's velocity obstacles computed once per step for both agents (matrvo). The VO
+// Each neighbour pair's velocity obstacles computed once per step for both agents (matrvo,
+// matrvo-pre). The VO
 // of B seen from A and that of A seen from B are point reflections of each other: M_BA = -M_AB and
 // v_BA = -v_AB, and every operation from the inputs to the nearest point is odd in them
 // (differences, products of two negated factors, square roots of squares, comparisons of such), so
@@ -11,30 +12,34 @@
 //
 // Use per step: StepFrame::choose_neighbours for every agent, lay_out, compute_owned for every
 // agent (any order, any thread: each writes only its own pairs), then agent_lines for every
-// agent. Methods whose pair VOs come from tables (ervo, matrvo-pre) keep building each side, and
-// so does orca: its closed-form disc pair (about 40 ns) costs no more than finding and reading
-// the partner's answer, and sharing measured 10-15 % slower (docs/performance.md).
+// agent. matrvo-pre's table entries are shared the same way: both agents of a pair already look
+// the entry up from the same one and the other takes its point reflection
+// (minkowski_table_lines.hpp), so its answers are negations of each other too. ERVO's ellipse
+// sums are looked up in each agent's own frame and are not; orca's closed-form disc pair (about
+// 40 ns) costs no more than finding and reading the partner's answer, and sharing measured
+// 10-15 % slower for it (docs/performance.md).
 #include <cstdint>
 #include <vector>
 
 #include "matrvo/half_plane.hpp"
 #include "matrvo/method.hpp"
 #include "steer/constraints_frame.hpp"
+#include "steer/minkowski_table.hpp"
 
 namespace matrvo {
 
 class PairVos {
   public:
-    // Whether `method` steers through the shared pair VOs (matrvo).
+    // Whether `method` steers through the shared pair VOs (matrvo, matrvo-pre).
     static bool shares(Method method);
 
     // Sizes the store for the agents, tuples and neighbours of `frame` (grows once, then reused).
     void lay_out(const StepFrame& frame);
 
     // The pairs of agent a that a owns (see above), at horizon f.tau; `reach_tau` is the horizon
-    // of the skip test (LineRules::reach_tau).
+    // of the skip test (LineRules::reach_tau). With `table` (matrvo-pre) the sums come from it.
     void compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
-                       double reach_tau);
+                       double reach_tau, const MinkowskiTable* table);
 
     // a's lines against its neighbours, in the order and with the skips of agent_lines().
     void agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,

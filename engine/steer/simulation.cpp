@@ -64,7 +64,7 @@ struct Simulation::Impl {
     KindTables tables;
 
     StepFrame frame;  // of the last compute_velocities
-    PairVos pairs;    // the pair VOs of the last compute_velocities (matrvo)
+    PairVos pairs;    // the pair VOs of the last compute_velocities (matrvo, matrvo-pre)
 
     std::unique_ptr<ThreadPool> pool;
     std::vector<WorkerScratch> scratch;
@@ -229,8 +229,8 @@ struct Simulation::Impl {
         // Per-worker counters, summed after the join (no shared writes in the loop).
         for (WorkerScratch& w : scratch)
             w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
-        // matrvo: the neighbours first, then every pair's VO once for both agents, then each
-        // agent's program (pair_vos.hpp); each pass writes only its own agents' entries. The
+        // matrvo, matrvo-pre: the neighbours first, then every pair's VO once for both agents, then
+        // each agent's program (pair_vos.hpp); each pass writes only its own agents' entries. The
         // other methods choose the neighbours and build the lines agent by agent, in one pass.
         const bool shared = PairVos::shares(r.method);
         if (shared) {
@@ -243,7 +243,8 @@ struct Simulation::Impl {
             pairs.lay_out(frame);
             pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
                 for (std::size_t i = begin; i < end; ++i)
-                    pairs.compute_owned(f, frame, static_cast<std::uint32_t>(i), r.reach_tau);
+                    pairs.compute_owned(f, frame, static_cast<std::uint32_t>(i), r.reach_tau,
+                                        r.method == Method::matrvo_pre ? r.tuples : nullptr);
             });
         }
         pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {

@@ -53,10 +53,13 @@ TEST(PairVos, SwappingThePairNegatesTheNearestPointBitForBit) {
     EXPECT_GT(overlapping, 1000);  // the collision case is exercised
 }
 
-// 240 agents of six shapes (1-3 tuples each) scattered in a 60 m square with random velocities
-// and headings, 6 neighbours each, so that some neighbour pairs are mutual and some one-sided.
-TEST(PairVos, SharedLinesEqualTheLinesBuiltAgentByAgent) {
-    const Method method = Method::matrvo;
+class SharedPairs : public ::testing::TestWithParam<Method> {};
+
+// 240 agents of six shapes (1-3 tuples each; matrvo-pre with its tables) scattered in a 60 m square
+// with random velocities and headings, 6 neighbours each, so that some neighbour pairs are mutual
+// and some one-sided.
+TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
+    const Method method = GetParam();
     const char* names[] = {"sedan", "pedestrian", "bicycle", "l_robot", "bus", "wheelchair"};
     ShapeKinds kinds;
     std::vector<std::uint32_t> kind_of;
@@ -81,14 +84,18 @@ TEST(PairVos, SharedLinesEqualTheLinesBuiltAgentByAgent) {
     }
     frame.build_grid();
     const ConstraintFrame f = frame.view(kinds.all(), {}, {}, 3.0, 1.5, 0.1);
-    const LineRules rules{method, 3.0, 10.0, nullptr};
+    KindTables tables;  // matrvo-pre: the Minkowski tables of the six kinds
+    tables.ensure(method, kinds.all());
+    const LineRules rules{method, 3.0, 10.0, tables.tuples()};
+    ASSERT_EQ(rules.tuples != nullptr, method == Method::matrvo_pre);
     LineScratch w;
     for (std::uint32_t a = 0; a < n; ++a)
         frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
 
     PairVos pairs;
     pairs.lay_out(frame);
-    for (std::uint32_t a = 0; a < n; ++a) pairs.compute_owned(f, frame, a, rules.reach_tau);
+    for (std::uint32_t a = 0; a < n; ++a)
+        pairs.compute_owned(f, frame, a, rules.reach_tau, rules.tuples);
 
     std::size_t mutual = 0, one_sided = 0, lines = 0;
     std::vector<HalfPlane> shared, direct;
@@ -114,6 +121,10 @@ TEST(PairVos, SharedLinesEqualTheLinesBuiltAgentByAgent) {
     EXPECT_GT(one_sided, n / 10);
     EXPECT_GT(lines, 2 * (mutual + one_sided));
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SharedPairs,
+                         ::testing::Values(Method::matrvo, Method::matrvo_pre),
+                         [](const auto& info) { return test::test_name(method_name(info.param)); });
 
 }  // namespace
 }  // namespace matrvo
