@@ -5,21 +5,20 @@
 #include <functional>
 #include <string>
 
+#include "matrvo/audit.hpp"
 #include "matrvo/exact_contact.hpp"
 #include "world/proxy_contact.hpp"
 
 namespace matrvo::ui {
 namespace {
 
+// The editor's view of the representation a method steers with (matrvo::own_representation;
+// the editor lists disc, ellipse and CTMAT in the engine's order).
 Representation representation_of(Method m) {
-    switch (m) {
-        case Method::orca:
-            return Representation::disc;
-        case Method::ervo:
-            return Representation::ellipse;
-        default:
-            return Representation::ctmat;
-    }
+    static_assert(static_cast<int>(matrvo::Representation::disc) == 0 &&
+                  static_cast<int>(matrvo::Representation::ellipse) == 1 &&
+                  static_cast<int>(matrvo::Representation::ctmat) == 2);
+    return static_cast<Representation>(static_cast<int>(matrvo::own_representation(m)));
 }
 
 matrvo::Representation engine_representation(int r) {
