@@ -28,7 +28,7 @@ for m in "${list[@]}"; do
         else if (sym ~ /heading|fit|turn|swept|width/) c = "heading"
         else if (sym ~ /place|fill_frame|lay_out|state_of|Impl::compute|integrate|sincos/) c = "frame"
         else if (sym ~ /[Ll]iveness|goal_velocity|preferred/) c = "live"
-        else if (sym ~ /vo_nearest|_lines|half_plane|can_meet|minkowski|difference|lookup|cone|ellipse|ervo|Ervo|hull|merge|solve_agent|step_lines/) c = "lines"
+        else if (sym ~ /vo_nearest|_pair_vo|PairVos|neighbour_slot|_lines|half_plane|can_meet|minkowski|difference|lookup|cone|ellipse|ervo|Ervo|hull|merge|solve_agent|step_lines/) c = "lines"
         else c = "other"
         s[c] += p; t += p
       }
