@@ -18,23 +18,43 @@ bool PairVos::shares(Method method) {
     return method == Method::matrvo || method == Method::matrvo_pre;
 }
 
-void PairVos::lay_out(const StepFrame& frame) {
+void PairVos::start(const StepFrame& frame) {
     max_neighbours_ = frame.max_neighbours;
-    max_tuples_ = 1;
-    for (std::size_t a = 0; a < frame.size(); ++a)
-        max_tuples_ =
-            std::max<std::size_t>(max_tuples_, frame.tuple_begin[a + 1] - frame.tuple_begin[a]);
-    const std::size_t tuples = frame.size() == 0 ? 0 : frame.tuple_begin[frame.size()];
-    const std::size_t need = tuples * max_neighbours_ * max_tuples_;
+    const std::size_t slots = frame.size() * max_neighbours_;
+    if (mirror_.size() < slots) {
+        mirror_.resize(slots);
+        first_.resize(slots);
+    }
+    if (base_.size() < frame.size() + 1) base_.resize(frame.size() + 1);
+}
+
+void PairVos::link(const StepFrame& frame, std::uint32_t a) {
+    const std::span<const std::uint32_t> near = frame.neighbours(a);
+    const std::size_t ta = frame.tuple_begin[a + 1] - frame.tuple_begin[a];
+    std::uint32_t count = 0;
+    for (std::size_t k = 0; k < near.size(); ++k) {
+        const std::uint32_t b = near[k];
+        const std::size_t s = a * max_neighbours_ + k;
+        mirror_[s] = neighbour_slot(frame, b, a);
+        if (!owns(a, b, k)) continue;
+        first_[s] = count;
+        count += static_cast<std::uint32_t>(ta * (frame.tuple_begin[b + 1] - frame.tuple_begin[b]));
+    }
+    base_[a + 1] = count;  // a's count until lay_out turns it into a prefix
+}
+
+void PairVos::lay_out(const StepFrame& frame) {
+    base_[0] = 0;
+    for (std::size_t a = 0; a < frame.size(); ++a) base_[a + 1] += base_[a];
+    // The owned pairs vary a little from step to step: an eighth of headroom when the store must
+    // grow, rather than the vector's doubling, keeps it near the largest step's need.
+    const std::size_t need = base_[frame.size()];
+    if (entries_.capacity() < need) entries_.reserve(need + need / 8);
     if (entries_.size() < need) entries_.resize(need);
 }
 
 std::size_t PairVos::tuples(const ConstraintFrame& f, std::uint32_t a) {
     return f.tuple_begin[a + 1] - f.tuple_begin[a];
-}
-
-std::size_t PairVos::block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const {
-    return (f.tuple_begin[a] * max_neighbours_ + k * tuples(f, a)) * max_tuples_;
 }
 
 void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
@@ -43,11 +63,11 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
     TableHull m;
     for (std::size_t k = 0; k < near.size(); ++k) {
         const std::uint32_t b = near[k];
-        if (b < a && neighbour_slot(frame, b, a) >= 0) continue;  // b computes it
+        if (!owns(a, b, k)) continue;  // b computes it
         const double vmax = max_relative_speed(f, a, b);
         if (!can_meet(f.bound[a], f.bound[b], vmax, reach_tau)) continue;
         const Vec2 v = f.vel[a] - f.vel[b];
-        Entry* e = &entries_[block(f, a, k)];
+        Entry* e = &entries_[base_[a] + first_[a * max_neighbours_ + k]];
         const TablePair tp = table ? table_pair(f, *table, a, b) : TablePair{};
         // The loops and skips of ctmat_agent_lines, entry (i, j) at i * T_b + j.
         const std::uint32_t a0 = f.tuple_begin[a], a1 = f.tuple_begin[a + 1];
@@ -77,16 +97,15 @@ void PairVos::agent_lines(const ConstraintFrame& f, const StepFrame& frame, std:
         if (!can_meet(f.bound[a], f.bound[b], max_relative_speed(f, a, b), reach_tau)) continue;
         const double share = responsibility_share(f.responsibility[a], f.responsibility[b]);
         const std::size_t tb = tuples(f, b);
-        const int kb = b < a ? neighbour_slot(frame, b, a) : -1;
-        if (kb < 0) {
-            const Entry* e = &entries_[block(f, a, k)];
+        if (owns(a, b, k)) {
+            const Entry* e = entries_of(a, k);
             for (std::size_t n = 0; n < ta * tb; ++n)
                 if (e[n].line)
                     out.push_back(half_plane_from(f.vel[a], VoNearest{e[n].u, e[n].normal}, share));
             continue;
         }
         // b's entries are (j, i) at j * T_a + i, for B against A: negated, they are A's.
-        const Entry* e = &entries_[block(f, b, static_cast<std::size_t>(kb))];
+        const Entry* e = entries_of(b, static_cast<std::size_t>(mirror_[a * max_neighbours_ + k]));
         for (std::size_t i = 0; i < ta; ++i)
             for (std::size_t j = 0; j < tb; ++j) {
                 const Entry& x = e[j * ta + i];

@@ -10,8 +10,10 @@
 // makes its own line through its own velocity with its own share, so the lines, the programs and
 // the trajectories are exactly those of building every pair twice.
 //
-// Use per step: StepFrame::choose_neighbours for every agent, lay_out, compute_owned for every
-// agent (any order, any thread: each writes only its own pairs), then agent_lines for every
+// Use per step: StepFrame::choose_neighbours for every agent, start, link for every agent (any
+// order, any thread: each writes only its own slots), lay_out, compute_owned for every agent
+// (each writes only its own pairs), then agent_lines for every agent. The store holds the owned
+// pairs only, T_a x T_b entries each.
 // agent. matrvo-pre's table entries are shared the same way: both agents of a pair already look
 // the entry up from the same one and the other takes its point reflection
 // (minkowski_table_lines.hpp), so its answers are negations of each other too. ERVO's ellipse
@@ -21,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/held_bytes.hpp"
 #include "matrvo/half_plane.hpp"
 #include "matrvo/method.hpp"
 #include "steer/constraints_frame.hpp"
@@ -33,7 +36,12 @@ class PairVos {
     // Whether `method` steers through the shared pair VOs (matrvo, matrvo-pre).
     static bool shares(Method method);
 
-    // Sizes the store for the agents, tuples and neighbours of `frame` (grows once, then reused).
+    // Sizes the per-neighbour slots for `frame` (grow once, then reused).
+    void start(const StepFrame& frame);
+    // Which of a's pairs a owns, where b keeps a (for the partner's lookup) and how many entries
+    // a's owned pairs take.
+    void link(const StepFrame& frame, std::uint32_t a);
+    // Each agent's first entry (a prefix over the agents, serial) and the store's size.
     void lay_out(const StepFrame& frame);
 
     // The pairs of agent a that a owns (see above), at horizon f.tau; `reach_tau` is the horizon
@@ -45,7 +53,9 @@ class PairVos {
     void agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
                      double reach_tau, std::vector<HalfPlane>& out) const;
 
-    std::size_t memory_bytes() const { return entries_.capacity() * sizeof(Entry); }
+    std::size_t memory_bytes() const {
+        return entries_.capacity() * sizeof(Entry) + held_bytes(mirror_, first_, base_);
+    }
 
   private:
     struct Entry {
@@ -53,11 +63,21 @@ class PairVos {
         Vec2 normal = Vec2::UnitX();
         bool line = false;  // false: the pair's skip test dropped this tuple pair
     };
-    // First entry of a's block for its k-th neighbour: room for T_a x max_tuples entries.
-    std::size_t block(const ConstraintFrame& f, std::uint32_t a, std::size_t k) const;
     static std::size_t tuples(const ConstraintFrame& f, std::uint32_t a);
+    // a owns its pair with its k-th neighbour b unless b < a and b keeps a among its neighbours.
+    bool owns(std::uint32_t a, std::uint32_t b, std::size_t k) const {
+        return !(b < a && mirror_[a * max_neighbours_ + k] >= 0);
+    }
+    const Entry* entries_of(std::uint32_t a, std::size_t k) const {
+        return &entries_[base_[a] + first_[a * max_neighbours_ + k]];
+    }
 
-    std::size_t max_neighbours_ = 0, max_tuples_ = 1;
+    std::size_t max_neighbours_ = 0;
+    // Per agent and neighbour slot: the slot of the agent in the neighbour's list (or -1), and
+    // the first of the pair's entries relative to the agent's base (owned pairs).
+    std::vector<int> mirror_;
+    std::vector<std::uint32_t> first_;
+    std::vector<std::size_t> base_;  // per agent + 1: first entry (after lay_out)
     std::vector<Entry> entries_;
 };
 

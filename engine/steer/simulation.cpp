@@ -240,6 +240,11 @@ struct Simulation::Impl {
                     frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
                                             w.line.neighbours);
             });
+            pairs.start(frame);
+            pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
+                for (std::size_t i = begin; i < end; ++i)
+                    pairs.link(frame, static_cast<std::uint32_t>(i));
+            });
             pairs.lay_out(frame);
             pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
                 for (std::size_t i = begin; i < end; ++i)

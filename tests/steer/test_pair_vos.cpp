@@ -93,6 +93,8 @@ TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
         frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
 
     PairVos pairs;
+    pairs.start(frame);
+    for (std::uint32_t a = 0; a < n; ++a) pairs.link(frame, a);
     pairs.lay_out(frame);
     for (std::uint32_t a = 0; a < n; ++a)
         pairs.compute_owned(f, frame, a, rules.reach_tau, rules.tuples);
