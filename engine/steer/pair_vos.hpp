@@ -1,25 +1,25 @@
 #pragma once
 // Each neighbour pair's velocity obstacles computed once per step for both agents (matrvo,
-// matrvo-pre). The VO
-// of B seen from A and that of A seen from B are point reflections of each other: M_BA = -M_AB and
-// v_BA = -v_AB, and every operation from the inputs to the nearest point is odd in them
-// (differences, products of two negated factors, square roots of squares, comparisons of such), so
-// the nearest point of one is the negated nearest point of the other bit for bit
-// (tests/steer/test_pair_vos.cpp). When b is among a's neighbours and a among b's, the agent with
-// the smaller index computes the pair and the other reads the negated answer; each agent still
-// makes its own line through its own velocity with its own share, so the lines, the programs and
-// the trajectories are exactly those of building every pair twice.
+// matrvo-pre). The VO of B seen from A and that of A seen from B are point reflections of each
+// other: M_BA = -M_AB and v_BA = -v_AB, and every operation from the inputs to the nearest point
+// is odd in them (differences, products of two negated factors, square roots of squares,
+// comparisons of such), so the nearest point of one is the negated nearest point of the other
+// bit for bit (tests/steer/test_pair_vos.cpp). When b is among a's neighbours and a among b's,
+// the agent with the smaller index computes the pair and the other reads the negated answer;
+// each agent still makes its own line through its own velocity with its own share, so the
+// lines, the programs and the trajectories are exactly those of building every pair twice.
 //
-// Use per step: StepFrame::choose_neighbours for every agent, start, link for every agent (any
-// order, any thread: each writes only its own slots), lay_out, compute_owned for every agent
-// (each writes only its own pairs), then agent_lines for every agent. The store holds the owned
-// pairs only, T_a x T_b entries each.
-// agent. matrvo-pre's table entries are shared the same way: both agents of a pair already look
-// the entry up from the same one and the other takes its point reflection
+// matrvo-pre's table entries are shared the same way: both agents of a pair already look the
+// entry up from the same one and the other takes its point reflection
 // (minkowski_table_lines.hpp), so its answers are negations of each other too. ERVO's ellipse
 // sums are looked up in each agent's own frame and are not; orca's closed-form disc pair (about
 // 40 ns) costs no more than finding and reading the partner's answer, and sharing measured
 // 10-15 % slower for it (docs/performance.md).
+//
+// Use per step: StepFrame::choose_neighbours for every agent, start, link for every agent (any
+// order, any thread: each writes only its own slots), lay_out (serial), compute_owned for every
+// agent (each writes only its own pairs), then agent_lines for every agent. The store holds the
+// owned pairs only, T_a x T_b entries each.
 #include <cstdint>
 #include <vector>
 
