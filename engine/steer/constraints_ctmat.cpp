@@ -15,9 +15,8 @@ void ctmat_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t 
     for (std::uint32_t i = a0; i < a1; ++i) {
         for (std::uint32_t j = b0; j < b1; ++j) {
             if (!single && !can_meet(f.tbound[i], f.tbound[j], vmax, f.tau)) continue;
-            out.push_back(f.thull.empty()
-                              ? tuple_pair_half_plane(f.t0[i], f.t1[i], f.t0[j], f.t1[j], q)
-                              : tuple_hull_pair_half_plane(f.thull[i], f.thull[j], q));
+            out.push_back(
+                half_plane_from(q.v_a, exact_tuple_pair_vo(f, i, j, q.v_a - q.v_b), q.share));
         }
     }
 }

@@ -4,6 +4,13 @@
 
 namespace matrvo {
 
+namespace {
+// The world disc shares its centre with the agent's bound (ShapeKind::bound is centred on it).
+Circle world_disc(const ConstraintFrame& f, std::uint32_t a) {
+    return Circle{f.bound[a].c, f.kinds[f.kind[a]].model->disc.r};
+}
+}  // namespace
+
 void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
                       std::vector<HalfPlane>& out) {
     const VoQuery q = agent_vo_query(f, a, b);

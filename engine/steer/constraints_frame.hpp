@@ -110,10 +110,13 @@ inline double max_relative_speed(const ConstraintFrame& f, std::uint32_t a, std:
     return f.speed_bound[a] + f.speed_bound[b];
 }
 
-// ORCA's disc of agent a in the world frame: it shares its centre with the agent's bound
-// (ShapeKind::bound is centred on it).
-inline Circle world_disc(const ConstraintFrame& f, std::uint32_t a) {
-    return Circle{f.bound[a].c, f.kinds[f.kind[a]].model->disc.r};
+// The nearest point of the exact VO of world tuple i (of A) against world tuple j (of B) at the
+// frame's horizon, relative velocity v = v_A - v_B: from the tuple hulls when the frame has them,
+// else from the circle pairs. Inline: it runs once per tuple pair.
+inline VoNearest exact_tuple_pair_vo(const ConstraintFrame& f, std::uint32_t i, std::uint32_t j,
+                                     const Vec2& v) {
+    return f.thull.empty() ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
+                           : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
 }
 
 // The velocity-obstacle query of agent a against neighbour b: current velocities, the agents'

@@ -60,8 +60,7 @@ VoNearest table_tuple_pair_vo(const ConstraintFrame& f, const MinkowskiTable& ta
     // The same test that picks the collision case (no tangent legs), so nothing else does.
     const VoNearest r = vo_nearest(m.view(), v, f.tau, f.dt);
     if (!r.overlapping) return r;
-    return f.thull.empty() ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
-                           : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
+    return exact_tuple_pair_vo(f, i, j, v);
 }
 
 void ctmat_table_agent_lines(const ConstraintFrame& f, const MinkowskiTable& table, std::uint32_t a,

@@ -77,11 +77,8 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
             for (std::uint32_t j = b0; j < b1; ++j, ++e) {
                 e->line = single || can_meet(f.tbound[i], f.tbound[j], vmax, f.tau);
                 if (!e->line) continue;
-                const VoNearest r =
-                    table ? table_tuple_pair_vo(f, *table, tp, a, b, i, j, m)
-                    : f.thull.empty()
-                        ? tuple_pair_vo(f.t0[i], f.t1[i], f.t0[j], f.t1[j], v, f.tau, f.dt)
-                        : tuple_hull_pair_vo(f.thull[i], f.thull[j], v, f.tau, f.dt);
+                const VoNearest r = table ? table_tuple_pair_vo(f, *table, tp, a, b, i, j, m)
+                                          : exact_tuple_pair_vo(f, i, j, v);
                 e->u = r.u;
                 e->normal = r.normal;
             }
