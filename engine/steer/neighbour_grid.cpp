@@ -114,106 +114,147 @@ inline void insert(std::span<Neighbour> out, std::size_t& count, const Neighbour
     out[pos] = n;
 }
 
-}  // namespace
-
-std::size_t NeighbourGrid::query(std::uint32_t self, double range, std::span<Neighbour> out) const {
-    if (out.empty() || x_.empty()) return 0;
-    const std::size_t cap = out.size();
-    const Order less{x_.data(), y_.data()};
-    const double qx = x_[self], qy = y_[self], qr = r_[self];
-    // The query relative to the box, as build() placed the items.
-    const double px = qx - min_x_, py = qy - min_y_;
-    const int cx = std::clamp(static_cast<int>(px * inv_cell_), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>(py * inv_cell_), 0, ny_ - 1);
+// One query, with the grid's arrays and geometry copied into it: the scan writes to `out`, and a
+// store through a Neighbour could alias the grid's own doubles for the compiler, which would then
+// reload every member after each insertion. Its methods are forced inline so that the whole query
+// is one function and its state stays in registers (as lambdas called out of line, it lived in
+// memory).
+struct KnnScan {
+    const double* sx;
+    const double* sy;
+    const double* sr;
+    const std::uint32_t* sid;
+    const std::uint32_t* cell_start;
+    Neighbour* out;
+    std::size_t cap;
+    Order less;
+    std::uint32_t self;
+    double qx, qy, qr, range, r_max, margin;
+    // The query relative to the grid's box, as build() placed the items, and the block of 3 x 3
+    // cells around it.
+    double px, py, inv_cell;
+    int nx, bx0, bx1, by0, by1;
     std::size_t count = 0;
-    // Items with gap > limit cannot enter (a tie can, by the order): range until out is full, then
-    // the k-th gap. An item passes the candidate test below only if its centre distance is within
+    // Items with gap > limit cannot enter (a tie can, by the order): range until out is full,
+    // then the k-th gap. An item passes the candidate test only if its centre distance is within
     // (limit + qr + r) * (1 + 1e-12) + 1e-12; `reach` is that bound for the largest radius, plus
     // the slack of the cell geometry, so rows, cells and items beyond it are skipped only when
-    // none of their items could pass. Both are updated on insertion only.
-    double limit = range;
-    double lq = limit + qr;
-    const auto reach_of = [&](double lim) {
-        return (lim + qr + r_max_) * (1.0 + 1e-12) + 1e-12 + margin_;
-    };
-    double reach = reach_of(limit);
-    double reach2 = reach * reach;
-    if (reach < 0) return 0;  // range below -(qr + r_max): nothing can be that close
-    // Scans the items of cells [x0, x1] of row y, which are contiguous in the sorted arrays (one
-    // loop per row, not per cell); false when no further item can enter.
-    const auto scan_cells = [&](int y, int x0, int x1) {
-        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_);
-        for (std::uint32_t s = cell_start_[row + x0], e = cell_start_[row + x1 + 1]; s < e; ++s) {
-            const double dx = sorted_x_[s] - qx, dy = sorted_y_[s] - qy;
+    // none of their items could pass. Updated on insertion only.
+    double lq = 0, reach = 0, reach2 = 0;
+
+    [[gnu::always_inline]] void set_limit(double limit) {
+        lq = limit + qr;
+        reach = (limit + qr + r_max) * (1.0 + 1e-12) + 1e-12 + margin;
+        reach2 = reach * reach;
+    }
+
+    // Scans cells [x0, x1] of row y, whose items are contiguous in the sorted arrays; false when
+    // no further item can enter.
+    [[gnu::always_inline]] bool cells(int y, int x0, int x1) {
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx);
+        const std::uint32_t e = cell_start[row + static_cast<std::size_t>(x1) + 1];
+        for (std::uint32_t s = cell_start[row + static_cast<std::size_t>(x0)]; s < e; ++s) {
+            const double dx = sx[s] - qx, dy = sy[s] - qy;
             const double d2 = dx * dx + dy * dy;
             if (d2 > reach2) continue;  // cheap first cut, before the radius is loaded
             // gap <= limit <=> d <= limit + qr + r, on the squared centre distance, without a
             // square root. The slack keeps rounding from rejecting an exact tie, which insert()
             // decides exactly.
-            const double r = sorted_r_[s];
+            const double r = sr[s];
             const double reach_s = (lq + r) * (1.0 + 1e-12) + 1e-12;
             if (reach_s < 0 || d2 > reach_s * reach_s) continue;
-            const std::uint32_t id = sorted_id_[s];
+            const std::uint32_t id = sid[s];
             if (id == self) continue;
             const double gap = std::sqrt(d2) - qr - r;
             if (gap >= range) continue;
-            insert(out, count, Neighbour{gap, id}, less);
-            // Unconditional rather than only when the k-th gap moved: a select, no branch.
-            limit = count == cap ? out[cap - 1].gap : range;
-            lq = limit + qr;
-            reach = reach_of(limit);
-            if (reach < 0) return false;
-            reach2 = reach * reach;
+            insert(std::span<Neighbour>(out, cap), count, Neighbour{gap, id}, less);
+            if (count == cap) {
+                set_limit(out[cap - 1].gap);
+                if (reach < 0) return false;
+            }
         }
         return true;
-    };
-    // The 3 x 3 cells around the query first: they hold the nearest items, so that out fills with
-    // them and the limit is tight before the outer cells are scanned (fewer insertions that a
-    // nearer item evicts later).
-    const int bx0 = std::max(cx - 1, 0), bx1 = std::min(cx + 1, nx_ - 1);
-    const int by0 = std::max(cy - 1, 0), by1 = std::min(cy + 1, ny_ - 1);
-    if (!scan_cells(cy, bx0, bx1)) return count;
-    if (cy + 1 <= by1 && !scan_cells(cy + 1, bx0, bx1)) return count;
-    if (cy - 1 >= by0 && !scan_cells(cy - 1, bx0, bx1)) return count;
-    // Then row y, dy away from the query, over the columns within reach: exactly the cells whose
-    // rectangle comes within reach, leaving out the block above.
-    const auto scan_row = [&](int y, double dy) {
+    }
+
+    // Row y, dy away from the query, over the columns within reach: exactly the cells whose
+    // rectangle comes within reach, leaving out the block. False when no further item can enter.
+    [[gnu::always_inline]] bool row(int y, double dy) {
         const double hw = std::sqrt(std::max(reach2 - dy * dy, 0.0));
         // Clamped before the conversion, which is undefined outside int's range (range may be
         // huge); 0 and nx - 1 first, so that a NaN range gives the whole row, not a NaN.
-        const int x0 = static_cast<int>(std::max(0.0, (px - hw) * inv_cell_));
-        const int x1 = static_cast<int>(std::min(nx_ - 1.0, (px + hw) * inv_cell_));
-        if (y < by0 || y > by1) return scan_cells(y, x0, x1);
-        if (x0 < bx0 && !scan_cells(y, x0, bx0 - 1)) return false;
-        if (x1 > bx1 && !scan_cells(y, bx1 + 1, x1)) return false;
+        const int x0 = static_cast<int>(std::max(0.0, (px - hw) * inv_cell));
+        const int x1 = static_cast<int>(std::min(nx - 1.0, (px + hw) * inv_cell));
+        if (y < by0 || y > by1) return cells(y, x0, x1);
+        if (x0 < bx0 && !cells(y, x0, bx0 - 1)) return false;
+        if (x1 > bx1 && !cells(y, bx1 + 1, x1)) return false;
         return true;
-    };
+    }
+};
+
+}  // namespace
+
+std::size_t NeighbourGrid::query(std::uint32_t self, double range, std::span<Neighbour> out) const {
+    if (out.empty() || x_.empty()) return 0;
+    const double px = x_[self] - min_x_, py = y_[self] - min_y_;
+    const int cx = std::clamp(static_cast<int>(px * inv_cell_), 0, nx_ - 1);
+    const int cy = std::clamp(static_cast<int>(py * inv_cell_), 0, ny_ - 1);
+    KnnScan k{sorted_x_.data(),
+              sorted_y_.data(),
+              sorted_r_.data(),
+              sorted_id_.data(),
+              cell_start_.data(),
+              out.data(),
+              out.size(),
+              Order{x_.data(), y_.data()},
+              self,
+              x_[self],
+              y_[self],
+              r_[self],
+              range,
+              r_max_,
+              margin_,
+              px,
+              py,
+              inv_cell_,
+              nx_,
+              std::max(cx - 1, 0),
+              std::min(cx + 1, nx_ - 1),
+              std::max(cy - 1, 0),
+              std::min(cy + 1, ny_ - 1)};
+    k.set_limit(range);
+    if (k.reach < 0) return 0;  // range below -(qr + r_max): nothing can be that close
+    // The 3 x 3 cells around the query first: they hold the nearest items, so that out fills with
+    // them and the limit is tight before the outer cells are scanned (fewer insertions that a
+    // nearer item evicts later).
+    if (!k.cells(cy, k.bx0, k.bx1)) return k.count;
+    if (cy + 1 <= k.by1 && !k.cells(cy + 1, k.bx0, k.bx1)) return k.count;
+    if (cy - 1 >= k.by0 && !k.cells(cy - 1, k.bx0, k.bx1)) return k.count;
     // Rows outward from the query's, alternately above and below, so that nearer items come first.
     // A side ends at its first row beyond reach: reach only shrinks, and the rows farther out are
     // farther away. The distance of a row is to its near edge, so the query's offset in its cell
     // counts; the outermost rows and columns extend beyond their edges only by rounding, which
     // margin_ covers.
-    if (!scan_row(cy, 0.0)) return count;
+    if (!k.row(cy, 0.0)) return k.count;
     bool up = true, down = true;
     for (int d = 1; up || down; ++d) {
         if (up) {
             const int y = cy + d;
             const double dy = std::max(y * cell_ - py, 0.0);
-            if (y >= ny_ || dy > reach)
+            if (y >= ny_ || dy > k.reach)
                 up = false;
-            else if (!scan_row(y, dy))
-                return count;
+            else if (!k.row(y, dy))
+                return k.count;
         }
         if (down) {
             const int y = cy - d;
             const double dy = std::max(py - (y + 1) * cell_, 0.0);
-            if (y < 0 || dy > reach)
+            if (y < 0 || dy > k.reach)
                 down = false;
-            else if (!scan_row(y, dy))
-                return count;
+            else if (!k.row(y, dy))
+                return k.count;
         }
     }
-    return count;
+    return k.count;
 }
 
 std::size_t NeighbourGrid::query_brute_force(std::uint32_t self, double range,

@@ -35,7 +35,9 @@ void PairVos::link(const StepFrame& frame, std::uint32_t a) {
     for (std::size_t k = 0; k < near.size(); ++k) {
         const std::uint32_t b = near[k];
         const std::size_t s = a * max_neighbours_ + k;
-        mirror_[s] = neighbour_slot(frame, b, a);
+        // Only a pair with a smaller neighbour can belong to the neighbour (owns()), so only then
+        // is b's list searched for a.
+        mirror_[s] = b < a ? neighbour_slot(frame, b, a) : -1;
         if (!owns(a, b, k)) continue;
         first_[s] = count;
         count += static_cast<std::uint32_t>(ta * (frame.tuple_begin[b + 1] - frame.tuple_begin[b]));

@@ -73,7 +73,8 @@ class PairVos {
     }
 
     std::size_t max_neighbours_ = 0;
-    // Per agent and neighbour slot: the slot of the agent in the neighbour's list (or -1), and
+    // Per agent and neighbour slot: the slot of the agent in a smaller neighbour's list (-1 when
+    // it is not there, and for every larger neighbour), and
     // the first of the pair's entries relative to the agent's base (owned pairs).
     std::vector<int> mirror_;
     std::vector<std::uint32_t> first_;

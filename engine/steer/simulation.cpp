@@ -155,8 +155,9 @@ struct Simulation::Impl {
     }
 
     // The live agents in slot order (the dense order), moved into the world frame. Reads the
-    // simulation only, so that constraints() can fill a private frame.
-    void fill_frame(StepFrame& out, double dt) const {
+    // simulation only, so that constraints() can fill a private frame; `workers` (the step's own
+    // pool, nullptr: this thread alone) places the agents, each writing only its own entries.
+    void fill_frame(StepFrame& out, double dt, ThreadPool* workers = nullptr) const {
         out.slot.clear();
         out.kind.clear();
         for (std::uint32_t i = 0; i < agents.slot_count(); ++i)
@@ -165,8 +166,14 @@ struct Simulation::Impl {
                 out.kind.push_back(agents[i].kind);
             }
         out.lay_out(kinds.all(), static_cast<std::size_t>(params.max_neighbours));
-        for (std::size_t i = 0; i < out.size(); ++i)
-            out.place(i, kinds[out.kind[i]], state_of(out.slot[i], dt));
+        const auto place = [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t i = begin; i < end; ++i)
+                out.place(i, kinds[out.kind[i]], state_of(out.slot[i], dt));
+        };
+        if (workers)
+            workers->parallel_for(out.size(), kGrain, place);
+        else
+            place(0, out.size(), 0);
         out.build_grid();
     }
 
@@ -217,7 +224,7 @@ struct Simulation::Impl {
         tables.ensure(params.method, kinds.all());
         rebuild_edges();
         update_liveness(dt);
-        fill_frame(frame, dt);
+        fill_frame(frame, dt, pool.get());
         const std::size_t n = frame.size();
         for (std::size_t i = 0; i < n; ++i) {
             AgentSlot& s = agents[frame.slot[i]];
