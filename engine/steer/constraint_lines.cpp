@@ -27,12 +27,15 @@ void obstacle_lines(Method method, const ConstraintFrame& f, std::uint32_t a, Co
 void agent_lines(const LineRules& rules, const ConstraintFrame& f, std::uint32_t a,
                  std::span<const std::uint32_t> neighbours, ConstraintScratch& cs,
                  std::vector<HalfPlane>& out) {
+    if (rules.method == Method::orca) {
+        disc_agent_lines(f, a, neighbours, rules.reach_tau, out);
+        return;
+    }
     for (const std::uint32_t b : neighbours) {
         if (!can_meet(f.bound[a], f.bound[b], max_relative_speed(f, a, b), rules.reach_tau))
             continue;
         switch (rules.method) {
-            case Method::orca:
-                disc_agent_lines(f, a, b, out);
+            case Method::orca:  // above
                 break;
             case Method::ervo:
                 ellipse_agent_lines(f, a, b, cs, out);

@@ -11,10 +11,16 @@ Circle world_disc(const ConstraintFrame& f, std::uint32_t a) {
 }
 }  // namespace
 
-void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
+void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a,
+                      std::span<const std::uint32_t> neighbours, double reach_tau,
                       std::vector<HalfPlane>& out) {
-    const VoQuery q = agent_vo_query(f, a, b);
-    out.push_back(disc_pair_half_plane(world_disc(f, a), world_disc(f, b), q));
+    // One loop for all of a's pairs, with the disc VO inline: the pair is a few dozen operations,
+    // so a's disc is read once and no call is made per pair.
+    const Circle da = world_disc(f, a);
+    for (const std::uint32_t b : neighbours) {
+        if (!can_meet(f.bound[a], f.bound[b], max_relative_speed(f, a, b), reach_tau)) continue;
+        out.push_back(disc_pair_half_plane(da, world_disc(f, b), agent_vo_query(f, a, b)));
+    }
 }
 
 void disc_obstacle_lines(const ConstraintFrame& f, std::uint32_t a, const ObstacleEdge& e,

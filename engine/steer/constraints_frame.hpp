@@ -128,7 +128,9 @@ inline VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::ui
 }
 
 // Agent lines of a against neighbour b, appended to `out`, one builder per representation.
-void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
+// ORCA's takes all of a's neighbours at once, with agent_lines()'s skip test (reach_tau).
+void disc_agent_lines(const ConstraintFrame& f, std::uint32_t a,
+                      std::span<const std::uint32_t> neighbours, double reach_tau,
                       std::vector<HalfPlane>& out);
 void ellipse_agent_lines(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b,
                          ConstraintScratch& s, std::vector<HalfPlane>& out);

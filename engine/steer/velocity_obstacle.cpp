@@ -205,45 +205,6 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     }
 }
 
-VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt) {
-    const double d2 = c.squaredNorm();
-    const double l2 = d2 - r * r;
-    if (!(l2 > 0.0)) {
-        // The origin is in M: the collision case of vo_nearest.
-        const Circle m{c, r};
-        const Vec2 n = Vec2::UnitX();
-        return vo_nearest(CircleHullView{&m, &n, 1}, v, tau, dt);
-    }
-    VoNearest out;
-    // In M's scale (as vo_nearest): tau VO is the union of s M for s >= 1, v maps to p = v tau.
-    const Vec2 p = v * tau;
-    const Vec2 w = p - c;
-    const double wc = w.dot(c);
-    const double w2 = w.squaredNorm();
-    // w points into the wedge from c towards the origin bounded by the two tangent radii
-    // (-w . c > r |w|): the nearest boundary point is on the arc, c + r w / |w|.
-    if (wc < 0.0 && wc * wc > r * r * w2) {
-        const double wl = std::sqrt(w2);
-        const Vec2 n = w * (1.0 / wl);
-        out.u = (r - wl) / tau * n;  // (c + r n - p) / tau
-        out.normal = n;
-        out.inside = wl <= r;
-        return out;
-    }
-    // Otherwise on the leg on p's side of the line through the origin and c: p's foot on it lies
-    // past the tangent point, so the ray and its line agree. Ties (p on that line) go left, as
-    // the candidate order of vo_nearest does.
-    const double len = std::sqrt(l2);
-    const bool left = cross(c, p) >= 0.0;
-    const Vec2 side = left ? Vec2(r * perp(c)) : Vec2(-r * perp(c));
-    const Vec2 dir = (len * c + side) * (1.0 / d2);
-    const Vec2 n = left ? perp(dir) : Vec2(-perp(dir));
-    out.u = (p.dot(dir) / tau) * dir - v;
-    out.normal = n;
-    out.inside = p.dot(n) <= 0.0;
-    return out;
-}
-
 HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
     return half_plane_from(q.v_a, vo_nearest(m, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
@@ -260,11 +221,6 @@ VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2&
     TupleSum m;
     tuple_hull_difference(b, a, m);
     return vo_nearest(m.view(), v, tau, dt);
-}
-
-HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
-    return half_plane_from(q.v_a, disc_vo_nearest(b.c - a.c, a.r + b.r, q.v_a - q.v_b, q.tau, q.dt),
-                           q.share);
 }
 
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,

@@ -4,6 +4,8 @@
 // VO^tau = {v | exists t in (0, tau] : t v in M} = union over s >= 1/tau of s M: for convex M not
 // containing the origin it is convex, bounded by two legs (tangent rays from the origin) and the
 // front face (the part of the boundary of M / tau visible from the origin).
+#include <cmath>
+
 #include "geometry/circle_hull.hpp"
 #include "matrvo/half_plane.hpp"
 
@@ -25,8 +27,9 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
 // its arc are told apart by the angle of v tau - c, so there is no candidate search. It answers
 // what vo_nearest answers for a one-circle hull (tests/steer/test_disc_vo.cpp compares them) in
 // fewer operations: one square root outside the arc, two on it. An overlapping pair goes to
-// vo_nearest.
-VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt);
+// vo_nearest. Inline (below): it runs once per ORCA pair, and as a call across files it cost
+// about as much as its own arithmetic.
+inline VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt);
 
 // Half-plane for A: through v_A + share * u, permitted side {v : (v - point) . normal >= 0}.
 inline HalfPlane half_plane_from(const Vec2& v_a, const VoNearest& r, double share) {
@@ -56,8 +59,8 @@ VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, co
 VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2& v, double tau,
                              double dt);
 
-// Disc agents (ORCA).
-HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q);
+// Disc agents (ORCA). Inline (below), with disc_vo_nearest.
+inline HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q);
 // Tuple agents (MATRVO): A = hull(a0, a1), B = hull(b0, b1) in world coordinates; a one-circle
 // tuple passes the same circle twice.
 HalfPlane tuple_pair_half_plane(const Circle& a0, const Circle& a1, const Circle& b0,
@@ -83,6 +86,50 @@ inline bool can_meet(const Circle& bound_a, const Circle& bound_b, double max_re
     // square root on this per-pair test.
     const double reach = bound_a.r + bound_b.r + max_relative_speed * tau;
     return !((bound_b.c - bound_a.c).squaredNorm() > reach * reach);
+}
+
+inline VoNearest disc_vo_nearest(const Vec2& c, double r, const Vec2& v, double tau, double dt) {
+    const double d2 = c.squaredNorm();
+    const double l2 = d2 - r * r;
+    if (!(l2 > 0.0)) {
+        // The origin is in M: the collision case of vo_nearest.
+        const Circle m{c, r};
+        const Vec2 n = Vec2::UnitX();
+        return vo_nearest(CircleHullView{&m, &n, 1}, v, tau, dt);
+    }
+    VoNearest out;
+    // In M's scale (as vo_nearest): tau VO is the union of s M for s >= 1, v maps to p = v tau.
+    const Vec2 p = v * tau;
+    const Vec2 w = p - c;
+    const double wc = w.dot(c);
+    const double w2 = w.squaredNorm();
+    // w points into the wedge from c towards the origin bounded by the two tangent radii
+    // (-w . c > r |w|): the nearest boundary point is on the arc, c + r w / |w|.
+    if (wc < 0.0 && wc * wc > r * r * w2) {
+        const double wl = std::sqrt(w2);
+        const Vec2 n = w * (1.0 / wl);
+        out.u = (r - wl) / tau * n;  // (c + r n - p) / tau
+        out.normal = n;
+        out.inside = wl <= r;
+        return out;
+    }
+    // Otherwise on the leg on p's side of the line through the origin and c: p's foot on it lies
+    // past the tangent point, so the ray and its line agree. Ties (p on that line) go left, as
+    // the candidate order of vo_nearest does.
+    const double len = std::sqrt(l2);
+    const bool left = cross(c, p) >= 0.0;
+    const Vec2 side = left ? Vec2(r * perp(c)) : Vec2(-r * perp(c));
+    const Vec2 dir = (len * c + side) * (1.0 / d2);
+    const Vec2 n = left ? perp(dir) : Vec2(-perp(dir));
+    out.u = (p.dot(dir) / tau) * dir - v;
+    out.normal = n;
+    out.inside = p.dot(n) <= 0.0;
+    return out;
+}
+
+inline HalfPlane disc_pair_half_plane(const Circle& a, const Circle& b, const VoQuery& q) {
+    return half_plane_from(q.v_a, disc_vo_nearest(b.c - a.c, a.r + b.r, q.v_a - q.v_b, q.tau, q.dt),
+                           q.share);
 }
 
 }  // namespace matrvo
