@@ -87,10 +87,6 @@ void StepFrame::choose_neighbours(std::uint32_t a, double range, std::vector<Nei
     for (std::size_t j = 0; j < found; ++j) neigh[a * max_neighbours + j] = out[j].index;
 }
 
-std::span<const std::uint32_t> StepFrame::neighbours(std::uint32_t a) const {
-    return std::span<const std::uint32_t>(neigh).subspan(a * max_neighbours, neigh_count[a]);
-}
-
 ConstraintFrame StepFrame::view(std::span<const ShapeKind> kinds,
                                 std::span<const std::unique_ptr<ErvoTable>> ervo,
                                 std::span<const ObstacleEdge> edges, double tau,

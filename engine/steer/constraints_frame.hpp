@@ -89,7 +89,9 @@ struct StepFrame {
     // `out` is working memory, left holding them with their gaps. Writes only a's entries, so
     // workers may choose for different agents at once.
     void choose_neighbours(std::uint32_t a, double range, std::vector<Neighbour>& out);
-    std::span<const std::uint32_t> neighbours(std::uint32_t a) const;
+    std::span<const std::uint32_t> neighbours(std::uint32_t a) const {
+        return {neigh.data() + a * max_neighbours, neigh_count[a]};
+    }
     // The read-only view the constraint builders take.
     ConstraintFrame view(std::span<const ShapeKind> kinds,
                          std::span<const std::unique_ptr<ErvoTable>> ervo,

@@ -7,13 +7,6 @@
 
 namespace matrvo {
 
-int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
-    const std::span<const std::uint32_t> near = frame.neighbours(b);
-    for (std::size_t k = 0; k < near.size(); ++k)
-        if (near[k] == a) return static_cast<int>(k);
-    return -1;
-}
-
 bool PairVos::shares(Method method) {
     return method == Method::matrvo || method == Method::matrvo_pre;
 }
@@ -53,10 +46,6 @@ void PairVos::lay_out(const StepFrame& frame) {
     const std::size_t need = base_[frame.size()];
     if (entries_.capacity() < need) entries_.reserve(need + need / 8);
     if (entries_.size() < need) entries_.resize(need);
-}
-
-std::size_t PairVos::tuples(const ConstraintFrame& f, std::uint32_t a) {
-    return f.tuple_begin[a + 1] - f.tuple_begin[a];
 }
 
 void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,

@@ -63,7 +63,9 @@ class PairVos {
         Vec2 normal = Vec2::UnitX();
         bool line = false;  // false: the pair's skip test dropped this tuple pair
     };
-    static std::size_t tuples(const ConstraintFrame& f, std::uint32_t a);
+    static std::size_t tuples(const ConstraintFrame& f, std::uint32_t a) {
+        return f.tuple_begin[a + 1] - f.tuple_begin[a];
+    }
     // a owns its pair with its k-th neighbour b unless b < a and b keeps a among its neighbours.
     bool owns(std::uint32_t a, std::uint32_t b, std::size_t k) const {
         return !(b < a && mirror_[a * max_neighbours_ + k] >= 0);
@@ -82,7 +84,13 @@ class PairVos {
     std::vector<Entry> entries_;
 };
 
-// The slot of a in b's neighbour list, or -1 (b's list as chosen this step).
-int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a);
+// The slot of a in b's neighbour list, or -1 (b's list as chosen this step). Inline: it runs
+// once per neighbour pair.
+inline int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
+    const std::span<const std::uint32_t> near = frame.neighbours(b);
+    for (std::size_t k = 0; k < near.size(); ++k)
+        if (near[k] == a) return static_cast<int>(k);
+    return -1;
+}
 
 }  // namespace matrvo
