@@ -76,8 +76,8 @@ class PairVos {
 
     std::size_t max_neighbours_ = 0;
     // Per agent and neighbour slot: the slot of the agent in a smaller neighbour's list (-1 when
-    // it is not there, and for every larger neighbour), and
-    // the first of the pair's entries relative to the agent's base (owned pairs).
+    // it is not there, and for every larger neighbour), and the first of the pair's entries
+    // relative to the agent's base (owned pairs).
     std::vector<int> mirror_;
     std::vector<std::uint32_t> first_;
     std::vector<std::size_t> base_;  // per agent + 1: first entry (after lay_out)
