@@ -9,7 +9,8 @@
 
 namespace matrvo {
 
-void StepFrame::lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent) {
+void StepFrame::lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent,
+                        bool tuple_proxies) {
     const std::size_t n = size();
     pos.resize(n);
     vel.resize(n);
@@ -35,8 +36,8 @@ void StepFrame::lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours
     tuple_begin[n] = tuples;
     t0.resize(tuples);
     t1.resize(tuples);
-    tbound.resize(tuples);
-    thull.resize(tuples);
+    tbound.resize(tuple_proxies ? tuples : 0);
+    thull.resize(tuple_proxies ? tuples : 0);
     max_neighbours = neighbours_per_agent;
     neigh.resize(n * max_neighbours);
     neigh_count.assign(n, 0);
@@ -65,11 +66,13 @@ void StepFrame::place(std::size_t i, const ShapeKind& k, const AgentState& s) {
     bound[i] = Circle{bc, k.bound.r};
     bound_c[i] = bc;
     bound_r[i] = k.bound.r;
-    // The tuples are only needed by matrvo; moving them is cheap, so do it for all methods and
-    // keep one code path.
+    // The tuples' circles for every method (the heading policies check them); their bounds and
+    // hulls only where lay_out made room (the tuple methods).
+    const bool proxies = !thull.empty();
     for (std::size_t t = 0, b = tuple_begin[i]; t < k.tuple_c0.size(); ++t, ++b) {
         t0[b] = Circle{rotate(k.tuple_c0[t].c, c, si) + s.pos, k.tuple_c0[t].r};
         t1[b] = Circle{rotate(k.tuple_c1[t].c, c, si) + s.pos, k.tuple_c1[t].r};
+        if (!proxies) continue;
         tbound[b] = Circle{rotate(k.tuple_bound[t].c, c, si) + s.pos, k.tuple_bound[t].r};
         thull[b] = k.tuple_hull[t];
         thull[b].transform(c, si, s.pos);

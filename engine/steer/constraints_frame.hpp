@@ -79,8 +79,11 @@ struct StepFrame {
     // Bytes held by the arrays (capacities) and the grid.
     std::size_t memory_bytes() const;
     // Sizes every array for the agents of `slot` and `kind` (each agent's world tuples laid out
-    // by its kind) and forgets the neighbours of the last step.
-    void lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent);
+    // by its kind) and forgets the neighbours of the last step. Without `tuple_proxies` (the
+    // methods that do not steer by the tuples: orca, ervo) tbound and thull stay empty and
+    // place() moves only the tuples' circles (the heading policies use them).
+    void lay_out(std::span<const ShapeKind> kinds, std::size_t neighbours_per_agent,
+                 bool tuple_proxies = true);
     // Agent i of kind k in the world frame.
     void place(std::size_t i, const ShapeKind& k, const AgentState& s);
     // The neighbour grid over the placed agents' bounds; after every place.

@@ -61,11 +61,6 @@ void LivenessLayer::reset_slot(std::uint32_t slot) {
     memory_[slot] = Memory{};
 }
 
-const LivenessStatus& LivenessLayer::status(std::uint32_t slot) const {
-    static const LivenessStatus none;
-    return slot < memory_.size() ? memory_[slot].status : none;
-}
-
 void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> agents, double dt) {
     const double period = p.window / (kSamples - 1);
     order_.clear();

@@ -56,12 +56,16 @@ class LivenessLayer {
     // Advances the layer by dt for the live agents (any order; results depend on slots only).
     void update(const LivenessParams& p, std::span<const AgentInput> agents, double dt);
 
-    // The status of a slot after the last update (default: nothing changed).
-    const LivenessStatus& status(std::uint32_t slot) const;
+    // The status of a slot after the last update (default: nothing changed). Inline: it is read
+    // twice per agent per step.
+    const LivenessStatus& status(std::uint32_t slot) const {
+        return slot < memory_.size() ? memory_[slot].status : kNone;
+    }
     std::size_t memory_bytes() const { return held_bytes(memory_, order_, key_); }
 
   private:
     static constexpr int kSamples = 8;
+    static inline const LivenessStatus kNone{};
     struct Memory {
         std::array<Vec2, kSamples> samples{};
         int count = 0, next = 0;

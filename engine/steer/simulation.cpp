@@ -165,7 +165,8 @@ struct Simulation::Impl {
                 out.slot.push_back(i);
                 out.kind.push_back(agents[i].kind);
             }
-        out.lay_out(kinds.all(), static_cast<std::size_t>(params.max_neighbours));
+        out.lay_out(kinds.all(), static_cast<std::size_t>(params.max_neighbours),
+                    params.method == Method::matrvo || params.method == Method::matrvo_pre);
         const auto place = [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t i = begin; i < end; ++i)
                 out.place(i, kinds[out.kind[i]], state_of(out.slot[i], dt));
