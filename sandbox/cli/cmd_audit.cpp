@@ -20,6 +20,7 @@
 #include "matrvo/limits.hpp"
 #include "matrvo/report_json.hpp"
 #include "matrvo/scenario.hpp"
+#include "shipped_dirs.hpp"
 
 namespace {
 
@@ -54,7 +55,7 @@ int audit(const AuditArgs& a) {
     std::optional<matrvo::cli::plot::PlotFile> plot;
     if (!a.plot.empty()) plot.emplace(a.plot, a.scenario);
     const matrvo::LoadedScenario sc =
-        matrvo::load_scenario(a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
+        matrvo::load_scenario(a.scenario, matrvo::shipped_shapes_dir().string());
     const int steps = a.steps > 0 ? a.steps : sc.scenario.steps();
     std::vector<matrvo::AuditResult> results;
     for (matrvo::Method m : methods) {

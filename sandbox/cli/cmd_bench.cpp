@@ -25,6 +25,7 @@
 #include "matrvo/limits.hpp"
 #include "matrvo/shape_library.hpp"
 #include "matrvo/simulation.hpp"
+#include "shipped_dirs.hpp"
 
 namespace {
 
@@ -35,7 +36,7 @@ struct BenchArgs {
     std::string methods = "orca,ervo,matrvo";
     std::string threads = "1";
     std::string scenes = "ring,lattice";
-    std::string shapes_dir = std::string(MATRVO_ASSETS_DIR) + "/shapes";
+    std::string shapes_dir = matrvo::shipped_shapes_dir().string();
     int tuples = 0;
     int steps = 50;
     double dt = 0.1;

@@ -19,6 +19,7 @@
 #include "matrvo/input_error.hpp"
 #include "matrvo/report_json.hpp"
 #include "matrvo/scene_run.hpp"
+#include "shipped_dirs.hpp"
 
 namespace {
 
@@ -34,7 +35,7 @@ int corpus(const CorpusArgs& a) {
     matrvo::CorpusOptions o;
     o.seed = a.seed;
     o.count = a.count;
-    o.shipped_shapes = fs::path(MATRVO_ASSETS_DIR) / "shapes";
+    o.shipped_shapes = matrvo::shipped_shapes_dir();
     const auto entries = matrvo::write_corpus(a.out, o);
     std::size_t agents = 0;
     for (const auto& e : entries) agents += e.agents;
@@ -82,8 +83,8 @@ int report(const ReportArgs& a) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<matrvo::LoadedScenario> scenes;
     for (const auto& e : entries) {
-        scenes.push_back(matrvo::load_scenario(fs::path(a.dir) / e.file,
-                                               fs::path(MATRVO_ASSETS_DIR) / "shapes"));
+        scenes.push_back(
+            matrvo::load_scenario(fs::path(a.dir) / e.file, matrvo::shipped_shapes_dir()));
         if (!a.liveness.empty())
             scenes.back().scenario.params.liveness.enabled = a.liveness == "on";
     }

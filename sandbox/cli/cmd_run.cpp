@@ -24,6 +24,7 @@
 #include "matrvo/report_json.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
+#include "shipped_dirs.hpp"
 #include "world/trajectory_recorder.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ matrvo::LoadedScenario load(const RunArgs& a) {
     matrvo::Scenario s = matrvo::parse_scenario(matrvo::read_input_file(a.scenario), a.scenario);
     if (a.seed) s.seed = *a.seed;
     if (!a.liveness.empty()) s.params.liveness.enabled = a.liveness == "on";
-    return matrvo::prepare_scenario(s, a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
+    return matrvo::prepare_scenario(s, a.scenario, matrvo::shipped_shapes_dir().string());
 }
 
 // --frames DIR / --video FILE [--fps F] [--every K] [--size WxH]: PNG frames and a video (front

@@ -28,6 +28,7 @@
 #include "matrvo/shape_library.hpp"
 #include "matrvo/simulation.hpp"
 #include "matrvo/world.hpp"
+#include "shipped_dirs.hpp"
 
 namespace {
 
@@ -145,13 +146,13 @@ int soak(const SoakArgs& a) {
     const auto t0 = std::chrono::steady_clock::now();
     if (!a.scenario.empty()) {
         const matrvo::LoadedScenario sc =
-            matrvo::load_scenario(a.scenario, std::string(MATRVO_ASSETS_DIR) + "/shapes");
+            matrvo::load_scenario(a.scenario, matrvo::shipped_shapes_dir().string());
         steps = sc.scenario.steps();  // to its end
         method = a.method.empty() ? sc.scenario.params.method : parse_method_option(a.method);
         subject = std::make_unique<WorldSubject>(sc, matrvo::WorldOptions{method, a.threads});
         label = sc.scenario.name + " (" + a.scenario + ")";
     } else {
-        const matrvo::ShapeLibrary lib(std::string(MATRVO_ASSETS_DIR) + "/shapes");
+        const matrvo::ShapeLibrary lib(matrvo::shipped_shapes_dir().string());
         const auto shapes = matrvo::mixed_bench_shapes(lib);
         const std::vector<matrvo::AgentDef> defs = a.scene == "ring"
                                                        ? matrvo::antipodal_ring(shapes, a.agents)

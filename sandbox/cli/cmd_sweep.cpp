@@ -24,6 +24,7 @@
 #include "matrvo/audit.hpp"
 #include "matrvo/limits.hpp"
 #include "matrvo/report_json.hpp"
+#include "shipped_dirs.hpp"
 
 namespace {
 
@@ -150,7 +151,7 @@ Plan plan_jobs(const SweepSpec& spec, const fs::path& jobs_dir, const Shard& sha
 // kill loses only the jobs in flight. Returns the number of jobs that failed.
 std::size_t run_jobs(const SweepSpec& spec, const std::vector<std::size_t>& todo,
                      const fs::path& jobs_dir, int workers) {
-    const fs::path shapes = fs::path(MATRVO_ASSETS_DIR) / "shapes";
+    const fs::path shapes = matrvo::shipped_shapes_dir();
     SceneCache cache(2 * static_cast<std::size_t>(workers) + 2);
     std::atomic<std::size_t> next{0};
     std::size_t done = 0, failed = 0;
@@ -184,7 +185,7 @@ std::size_t run_jobs(const SweepSpec& spec, const std::vector<std::size_t>& todo
 
 int sweep(const SweepArgs& a) {
     const Shard shard = parse_shard(a.shard);
-    const SweepSpec spec = read_sweep_spec(a.spec, fs::path(MATRVO_ASSETS_DIR) / "shapes");
+    const SweepSpec spec = read_sweep_spec(a.spec, matrvo::shipped_shapes_dir());
     const fs::path dir = a.out;
     claim_sweep_directory(dir, sweep_identity(spec));
     const Plan plan = plan_jobs(spec, dir / "jobs", shard);

@@ -3,10 +3,11 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "shipped_dirs.hpp"
 
 namespace matrvo::render {
 namespace {
@@ -42,8 +43,7 @@ GLuint compile(GLenum kind, const std::filesystem::path& file) {
 }  // namespace
 
 std::filesystem::path default_shader_dir() {
-    if (const char* env = std::getenv("MATRVO_SHADERS_DIR"); env && *env) return env;
-    return MATRVO_SHADERS_DIR;
+    return shipped_shaders_dir();
 }
 
 unsigned load_program_files(const std::filesystem::path& vert, const std::filesystem::path& frag) {

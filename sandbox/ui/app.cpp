@@ -16,6 +16,7 @@
 #include "render/png_writer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader.hpp"
+#include "shipped_dirs.hpp"
 
 namespace matrvo::ui {
 namespace {
@@ -82,9 +83,7 @@ void setup_imgui(int width, int height) {
 }  // namespace
 
 std::filesystem::path default_shapes_dir() {
-    if (const char* env = std::getenv("MATRVO_ASSETS_DIR"); env && *env)
-        return std::filesystem::path(env) / "shapes";
-    return std::filesystem::path(MATRVO_ASSETS_DIR) / "shapes";
+    return shipped_shapes_dir();
 }
 
 App::App(const AppOptions& o) : options_(o) {

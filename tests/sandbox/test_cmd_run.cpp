@@ -86,6 +86,35 @@ TEST(CmdRun, TwoRodsArriveWhenComputedByHand) {
     EXPECT_EQ(j["exact_collision_pairs"], 0);
 }
 
+// A scenario that names no shapes_dir and has no shapes beside it takes its shapes from the
+// shipped library, which $MATRVO_ASSETS_DIR replaces (the editor and every command alike).
+TEST(CmdRun, ShapesComeFromMatrvoAssetsDirWhenItIsSet) {
+    const fs::path dir = tmp_dir() / "assets_env";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "assets" / "shapes");
+    fs::create_directories(dir / "scenes" / "s");
+    std::ofstream(dir / "assets" / "shapes" / "plank.json")
+        << R"({"name": "plank", "vertices": [[-2, -0.15], [2, -0.15], [2, 0.15], [-2, 0.15]]})";
+    const fs::path scene = dir / "scenes" / "s" / "one_plank.json";
+    std::ofstream(scene) << R"({
+      "name": "one_plank", "duration": 10, "params": {"time_step": 0.1},
+      "agent_defaults": {"max_speed": 2.0, "pref_speed": 1.0, "goal_radius": 0.55},
+      "agents": [{"shape": "plank", "position": [0, 0], "goal": [3, 0]}]})";
+    // The shipped library has no "plank": without the variable the scenario does not load.
+    const fs::path err = dir / "err.txt";
+    const auto without = sandbox("run '" + scene.string() + "' --json", err);
+    EXPECT_EQ(without.code, 2);
+    std::ifstream in(err);
+    const std::string message((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(message.find("plank"), std::string::npos) << message;
+    const auto r = matrvo::test::run_shell("MATRVO_ASSETS_DIR='" + (dir / "assets").string() +
+                                           "' \"" + MATRVO_SANDBOX_EXE + "\" run '" +
+                                           scene.string() + "' --json 2>/dev/null");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["reached_goal"], 1);
+}
+
 // matrvo-pre reports the memory of its Minkowski-sum tables; matrvo has none.
 TEST(CmdRun, ReportsTableMemory) {
     const std::string scen = (kScenarios / "antipodal_sedan.json").string();
