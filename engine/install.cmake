@@ -70,8 +70,10 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/matrvo.pc.in ${CMAKE_CURRENT_BINARY_D
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/matrvo.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-# The data the sandbox and the tests read: shape outlines, scenarios and the editor's shaders.
+# The data the sandbox and the tests read: shape outlines, scenarios, recorded editor sessions
+# and the editor's shaders.
 install(DIRECTORY ${MATRVO_ASSETS_DIR}/shapes ${MATRVO_ASSETS_DIR}/scenarios
+                  ${MATRVO_ASSETS_DIR}/sessions
   DESTINATION ${MATRVO_INSTALL_DATADIR})
 install(DIRECTORY ${MATRVO_SHADERS_DIR}/
   DESTINATION ${MATRVO_INSTALL_DATADIR}/shaders)

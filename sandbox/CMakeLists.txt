@@ -11,8 +11,15 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_C
 add_executable(sandbox ${cli_srcs})
 target_include_directories(sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox)
 target_link_libraries(sandbox PRIVATE matrvo_engine matrvo_bench_scenes CLI11::CLI11 matrvo_warnings)
+# The shipped data (sandbox/shipped_dirs.hpp): the source tree's, or the install tree's,
+# found from the executable's directory by this relative path.
+file(RELATIVE_PATH MATRVO_INSTALL_DATA_FROM_BIN /p/${CMAKE_INSTALL_BINDIR}
+     /p/${CMAKE_INSTALL_DATADIR}/matrvo)
+set(MATRVO_DATA_DEFS MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}"
+    MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}"
+    MATRVO_INSTALL_DATA_FROM_BIN="${MATRVO_INSTALL_DATA_FROM_BIN}")
 target_compile_definitions(sandbox PRIVATE MATRVO_WITH_FRONTEND=$<BOOL:${MATRVO_BUILD_FRONTEND}>
-  MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
+  ${MATRVO_DATA_DEFS})
 set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # Charts of run, audit and bench (--plot FILE.svg|png, cli/plot_*.cpp): cairo's SVG and image
 # surfaces, so that one drawing code makes both formats.
@@ -31,10 +38,15 @@ if(MATRVO_BUILD_FRONTEND)
     add_library(matrvo_frontend OBJECT ${fe_srcs})
     target_include_directories(matrvo_frontend PUBLIC ${PROJECT_SOURCE_DIR}/sandbox)
     # Never libGL/libOpenGL beside OSMesa: every gl call would silently do nothing.
-    target_compile_definitions(matrvo_frontend PUBLIC GL_GLEXT_PROTOTYPES
-      MATRVO_ASSETS_DIR="${MATRVO_ASSETS_DIR}" MATRVO_SHADERS_DIR="${MATRVO_SHADERS_DIR}")
+    target_compile_definitions(matrvo_frontend PUBLIC GL_GLEXT_PROTOTYPES ${MATRVO_DATA_DEFS})
     target_link_libraries(matrvo_frontend PUBLIC matrvo_engine CLI11::CLI11 SDL2::SDL2
       PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB PRIVATE matrvo_warnings)
     target_link_libraries(sandbox PRIVATE matrvo_frontend)
   endif()
+endif()
+
+# cmake --install puts the sandbox beside the libraries, and its data under share/matrvo
+# (engine/install.cmake), where shipped_dirs.hpp finds it from the executable.
+if(MATRVO_INSTALL)
+  install(TARGETS sandbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -2,7 +2,8 @@
 # prefix alone with find_package(matrvo CONFIG), built, and run; the same program is also compiled
 # with the flags of `pkg-config --cflags --libs matrvo`. It fails when a public header includes
 # something that is not installed, when an exported target or the .pc misses a library, or when
-# the example's two agents do not both reach their goals without overlapping.
+# the example's two agents do not both reach their goals without overlapping; and the installed
+# sandbox must run a scenario with the shapes of the install tree, not the source tree's.
 if(NOT MATRVO_INSTALL)
   return()
 endif()
@@ -31,6 +32,7 @@ add_test(NAME Install.ExampleBuildsAgainstTheInstallTree
           -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
           -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
           -DDATADIR=${CMAKE_INSTALL_DATADIR}
+          -DBINDIR=${CMAKE_INSTALL_BINDIR}
           -DPKG_CONFIG=${PKG_CONFIG_EXECUTABLE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_build_example.cmake)
 set_tests_properties(Install.ExampleBuildsAgainstTheInstallTree PROPERTIES LABELS install

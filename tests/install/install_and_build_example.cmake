@@ -3,7 +3,7 @@
 #   BUILD_DIR      the built tree to install          WORK        scratch directory (emptied)
 #   EXAMPLES_DIR   examples/                          CONFIG      build configuration
 #   GENERATOR, CXX, LAUNCHER, CXX_FLAGS               how the example is built (as the engine)
-#   LIBDIR, INCLUDEDIR, DATADIR                       the GNUInstallDirs of the build
+#   LIBDIR, INCLUDEDIR, DATADIR, BINDIR               the GNUInstallDirs of the build
 #   PKG_CONFIG     the pkg-config program
 cmake_minimum_required(VERSION 3.25)
 
@@ -31,7 +31,7 @@ foreach(f ${INCLUDEDIR}/matrvo/matrvo.hpp ${LIBDIR}/libmatrvo_geometry.a
           ${LIBDIR}/libmatrvo_world.a ${LIBDIR}/cmake/matrvo/matrvoConfig.cmake
           ${LIBDIR}/cmake/matrvo/matrvoConfigVersion.cmake ${LIBDIR}/pkgconfig/matrvo.pc
           ${DATADIR}/matrvo/shapes/sedan.json ${DATADIR}/matrvo/scenarios/hallway.json
-          ${DATADIR}/matrvo/shaders/poly.frag)
+          ${DATADIR}/matrvo/shaders/poly.frag ${DATADIR}/matrvo/sessions ${BINDIR}/sandbox)
   expect_file("the install tree" ${prefix}/${f})
 endforeach()
 
@@ -85,4 +85,23 @@ run("compiling the example with pkg-config's flags" ${LAUNCHER} ${CXX} -std=c++2
 run("running the example (pkg-config build)" ${WORK}/steer_two_shapes_pc)
 if(NOT output MATCHES "\nboth agents at their goals after [0-9.]+ s, outlines never overlapped\n$")
   message(FATAL_ERROR "install test: the pkg-config build did not end with both agents at goal")
+endif()
+
+# 5. The installed sandbox reads the install tree's data: a scenario with no shapes of its own
+# (away from both trees) runs on the installed library, and a shape that is nowhere is reported
+# with the installed directory among those searched, not the source tree's.
+file(MAKE_DIRECTORY ${WORK}/scene/s)
+file(WRITE ${WORK}/scene/s/sedan.json [=[{"name": "one_sedan", "duration": 5,
+  "agents": [{"shape": "sedan", "position": [0, 0], "goal": [3, 0]}]}]=])
+file(WRITE ${WORK}/scene/s/missing.json [=[{"name": "missing", "duration": 5,
+  "agents": [{"shape": "no_such_shape", "position": [0, 0], "goal": [3, 0]}]}]=])
+run("the installed sandbox on a scenario with no shapes beside it"
+    ${prefix}/${BINDIR}/sandbox run ${WORK}/scene/s/sedan.json --steps 3 --json)
+execute_process(COMMAND ${prefix}/${BINDIR}/sandbox run ${WORK}/scene/s/missing.json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(REAL_PATH ${prefix}/${DATADIR}/matrvo/shapes installed_shapes)
+string(FIND "${err}" "${installed_shapes}" at)
+if(rc EQUAL 0 OR NOT err MATCHES "no_such_shape" OR at EQUAL -1)
+  message(FATAL_ERROR "install test: the installed sandbox did not look for shapes in "
+                      "${installed_shapes} (exit ${rc}):\n${err}")
 endif()
