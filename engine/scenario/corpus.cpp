@@ -517,6 +517,11 @@ std::vector<CorpusEntry> write_corpus(const std::filesystem::path& dir,
                                       const CorpusOptions& options) {
     if (options.count < 1) throw InputError("", "--count", "must be >= 1");
     std::error_code ec;
+    // Checked before anything is created: the scenes are built from the shipped shapes.
+    if (!fs::is_directory(options.shipped_shapes, ec))
+        throw InputError(options.shipped_shapes.string(), "",
+                         "not a directory: the shipped shape library the corpus is built from "
+                         "($MATRVO_ASSETS_DIR/shapes when that is set; nothing was written)");
     // A corpus goes into a new or empty directory: writing over an older one would replace its
     // scenes and leave those beyond the new count behind, under an index that no longer lists
     // them.

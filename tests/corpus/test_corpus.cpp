@@ -148,6 +148,23 @@ TEST(Corpus, RefusesANonEmptyDirectoryAndChangesNothing) {
     EXPECT_EQ(write_corpus(empty, options(1, 2)).size(), 2u);
 }
 
+// Without the shipped shape library there is nothing to build from: an error naming the
+// directory, and no output directory left behind.
+TEST(Corpus, AMissingShapeLibraryIsAnErrorAndWritesNothing) {
+    const fs::path dir = fs::path(MATRVO_TEST_TMP) / "corpus_no_library";
+    fs::remove_all(dir);
+    CorpusOptions o = options(1, 2);
+    o.shipped_shapes = fs::path(MATRVO_TEST_TMP) / "no_such_library" / "shapes";
+    try {
+        write_corpus(dir, o);
+        ADD_FAILURE() << "a missing shape library was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(o.shipped_shapes.string()), std::string::npos)
+            << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir));
+}
+
 // ---- the CI subset ------------------------------------------------------------------------
 
 struct KnownJam {
