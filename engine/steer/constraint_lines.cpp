@@ -63,7 +63,7 @@ std::size_t chosen_step_lines(const LineRules& rules, const ConstraintFrame& f,
     obstacle_lines(rules.method, f, a, w.cs, w.lines);
     const std::size_t n_obst = w.lines.size();
     if (pairs)
-        pairs->agent_lines(f, frame, a, rules.reach_tau, w.lines);
+        pairs->agent_lines(f, frame, a, w.lines);
     else
         agent_lines(rules, f, a, frame.neighbours(a), w.cs, w.lines);
     return n_obst;

@@ -17,6 +17,7 @@ void PairVos::start(const StepFrame& frame) {
     if (mirror_.size() < slots) {
         mirror_.resize(slots);
         first_.resize(slots);
+        meet_.resize(slots);
     }
     if (base_.size() < frame.size() + 1) base_.resize(frame.size() + 1);
 }
@@ -56,7 +57,9 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
         const std::uint32_t b = near[k];
         if (!owns(a, b, k)) continue;  // b computes it
         const double vmax = max_relative_speed(f, a, b);
-        if (!can_meet(f.bound[a], f.bound[b], vmax, reach_tau)) continue;
+        const bool meet = can_meet(f.bound[a], f.bound[b], vmax, reach_tau);
+        meet_[a * max_neighbours_ + k] = meet;
+        if (!meet) continue;
         const Vec2 v = f.vel[a] - f.vel[b];
         Entry* e = &entries_[base_[a] + first_[a * max_neighbours_ + k]];
         const TablePair tp = table ? table_pair(f, *table, a, b) : TablePair{};
@@ -77,15 +80,20 @@ void PairVos::compute_owned(const ConstraintFrame& f, const StepFrame& frame, st
 }
 
 void PairVos::agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
-                          double reach_tau, std::vector<HalfPlane>& out) const {
+                          std::vector<HalfPlane>& out) const {
     const std::span<const std::uint32_t> near = frame.neighbours(a);
     const std::size_t ta = tuples(f, a);
     for (std::size_t k = 0; k < near.size(); ++k) {
         const std::uint32_t b = near[k];
-        if (!can_meet(f.bound[a], f.bound[b], max_relative_speed(f, a, b), reach_tau)) continue;
+        const bool own = owns(a, b, k);
+        // The owner's verdict of the skip test (compute_owned), from the owner's slot.
+        const std::size_t slot =
+            own ? a * max_neighbours_ + k
+                : b * max_neighbours_ + static_cast<std::size_t>(mirror_[a * max_neighbours_ + k]);
+        if (!meet_[slot]) continue;
         const double share = responsibility_share(f.responsibility[a], f.responsibility[b]);
         const std::size_t tb = tuples(f, b);
-        if (owns(a, b, k)) {
+        if (own) {
             const Entry* e = entries_of(a, k);
             for (std::size_t n = 0; n < ta * tb; ++n)
                 if (e[n].line)

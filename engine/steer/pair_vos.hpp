@@ -49,12 +49,13 @@ class PairVos {
     void compute_owned(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
                        double reach_tau, const MinkowskiTable* table);
 
-    // a's lines against its neighbours, in the order and with the skips of agent_lines().
+    // a's lines against its neighbours, in the order and with the skips of agent_lines() (the
+    // agent-level skip as compute_owned decided it this step).
     void agent_lines(const ConstraintFrame& f, const StepFrame& frame, std::uint32_t a,
-                     double reach_tau, std::vector<HalfPlane>& out) const;
+                     std::vector<HalfPlane>& out) const;
 
     std::size_t memory_bytes() const {
-        return entries_.capacity() * sizeof(Entry) + held_bytes(mirror_, first_, base_);
+        return entries_.capacity() * sizeof(Entry) + held_bytes(mirror_, first_, meet_, base_);
     }
 
   private:
@@ -80,6 +81,9 @@ class PairVos {
     // relative to the agent's base (owned pairs).
     std::vector<int> mirror_;
     std::vector<std::uint32_t> first_;
+    // Per owned slot: the pair passed the agent-level skip test (can_meet), decided once in
+    // compute_owned for both agents (the test is symmetric in the pair).
+    std::vector<std::uint8_t> meet_;
     std::vector<std::size_t> base_;  // per agent + 1: first entry (after lay_out)
     std::vector<Entry> entries_;
 };

@@ -106,7 +106,7 @@ TEST_P(SharedPairs, LinesEqualTheLinesBuiltAgentByAgent) {
             (neighbour_slot(frame, b, a) >= 0 ? mutual : one_sided) += 1;
         shared.clear();
         direct.clear();
-        pairs.agent_lines(f, frame, a, rules.reach_tau, shared);
+        pairs.agent_lines(f, frame, a, shared);
         agent_lines(rules, f, a, frame.neighbours(a), w.cs, direct);
         ASSERT_EQ(shared.size(), direct.size()) << "agent " << a;
         lines += direct.size();
