@@ -1,6 +1,7 @@
 #include "world/trajectory_recorder.hpp"
 
 #include <charconv>
+#include <optional>
 
 namespace matrvo {
 namespace {
@@ -22,7 +23,7 @@ const std::filesystem::path& checked(const std::filesystem::path& file,
 TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file,
                                        const std::filesystem::path& protect)
     : out_(checked(file, protect), "--record") {
-    out_.write("tick,time,agent,shape,x,y,heading,vx,vy\n");
+    out_.write("tick,time,agent,shape,x,y,heading,vx,vy,target_x,target_y,stalled,turn\n");
 }
 
 void TrajectoryRecorder::record(const World& world) {
@@ -41,6 +42,15 @@ void TrajectoryRecorder::record(const World& world) {
             line_ += ',';
             append(line_, x);
         }
+        const AgentId id = world.agent_id(i);
+        const std::optional<Vec2> target = world.simulation().goal(id);
+        for (int k = 0; k < 2; ++k) {
+            line_ += ',';
+            if (target) append(line_, (*target)[k]);
+        }
+        const LivenessStatus live = world.simulation().liveness(id);
+        line_ += live.stalled ? ",1," : ",0,";
+        append(line_, live.turn);
         line_ += '\n';
         out_.write(line_);
     }

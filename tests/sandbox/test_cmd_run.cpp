@@ -4,12 +4,15 @@
 #include "sandbox/shell_command.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -138,9 +141,53 @@ TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
     std::size_t lines = 0;
     for (char c : text) lines += c == '\n';
     EXPECT_EQ(lines, 1u + 31u * 50u);  // header + (initial + 30 ticks) x 50 agents
-    EXPECT_EQ(text.rfind("tick,time,agent,shape,x,y,heading,vx,vy\n", 0), 0u);
+    EXPECT_EQ(
+        text.rfind("tick,time,agent,shape,x,y,heading,vx,vy,target_x,target_y,stalled,turn\n", 0),
+        0u);
     for (const auto& e : fs::directory_iterator(tmp_dir()))  // no temporary left behind
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// One sedan, a 2 m block on the straight line to its goal: the recorded target is a route node
+// beside the block (not the goal, outside the block, with a clear line from it to the goal)
+// while the block is in the way, and the goal itself once the sedan has passed it.
+TEST(CmdRun, RecordHasTheSteeringTargetAndTheLayersDecision) {
+    const fs::path scen = tmp_dir() / "block.json", csv = tmp_dir() / "block.csv";
+    {
+        std::ofstream f(scen);
+        f << R"({"name": "block", "method": "matrvo", "duration": 40, "shapes_dir": ")"
+          << (fs::path(MATRVO_ASSETS_DIR) / "shapes").string() << R"(",
+            "obstacles": [{"vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]]}],
+            "agents": [{"shape": "sedan", "position": [-12, 0.2], "goal": [12, 0.2]}]})";
+    }
+    ASSERT_EQ(sandbox("run " + scen.string() + " --record " + csv.string()).code, 0);
+    std::istringstream in(slurp(csv));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::istringstream cs(line);
+        for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+        ASSERT_EQ(cells.size(), 13u) << line;
+        rows.push_back(cells);
+    }
+    ASSERT_GT(rows.size(), 10u);
+    const auto num = [](const std::string& s) { return std::stod(s); };
+    // Tick 0: the block is in the way.
+    const double tx = num(rows[0][9]), ty = num(rows[0][10]);
+    EXPECT_FALSE(tx == 12.0 && ty == 0.2);
+    EXPECT_TRUE(std::abs(tx) > 1.0 || std::abs(ty) > 1.0);  // outside the block
+    EXPECT_GT(std::abs(ty), 1.0);                           // beside it, above or below
+    // The end: the goal, reached.
+    const auto& last = rows.back();
+    EXPECT_EQ(num(last[9]), 12.0);
+    EXPECT_EQ(num(last[10]), 0.2);
+    EXPECT_LT(std::hypot(num(last[4]) - 12.0, num(last[5]) - 0.2), 0.5);
+    for (const auto& r : rows) {
+        EXPECT_TRUE(r[11] == "0" || r[11] == "1") << r[11];
+        EXPECT_TRUE(std::isfinite(num(r[12])));
+    }
 }
 
 TEST(CmdRun, RefusesToOverwriteTheScenarioFile) {
