@@ -149,17 +149,15 @@ TEST(CmdRun, RecordWritesEveryAgentEveryTickAndIsReproducible) {
 }
 
 // One sedan, a 2 m block on the straight line to its goal: the recorded target is a route node
-// beside the block (not the goal, outside the block, with a clear line from it to the goal)
-// while the block is in the way, and the goal itself once the sedan has passed it.
+// beside the block (not the goal; outside the block, above or below it) while the block is in
+// the way, and the goal itself once the sedan has passed it and arrived.
 TEST(CmdRun, RecordHasTheSteeringTargetAndTheLayersDecision) {
     const fs::path scen = tmp_dir() / "block.json", csv = tmp_dir() / "block.csv";
-    {
-        std::ofstream f(scen);
-        f << R"({"name": "block", "method": "matrvo", "duration": 40, "shapes_dir": ")"
-          << (fs::path(MATRVO_ASSETS_DIR) / "shapes").string() << R"(",
-            "obstacles": [{"vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]]}],
-            "agents": [{"shape": "sedan", "position": [-12, 0.2], "goal": [12, 0.2]}]})";
-    }
+    std::ofstream(scen)
+        << R"({"name": "block", "method": "matrvo", "duration": 40, "shapes_dir": ")"
+        << (fs::path(MATRVO_ASSETS_DIR) / "shapes").string() << R"(",
+        "obstacles": [{"vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]]}],
+        "agents": [{"shape": "sedan", "position": [-12, 0.2], "goal": [12, 0.2]}]})";
     ASSERT_EQ(sandbox("run " + scen.string() + " --record " + csv.string()).code, 0);
     std::istringstream in(slurp(csv));
     std::string line;
