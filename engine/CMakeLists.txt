@@ -74,7 +74,8 @@ matrvo_layer(matrvo_scenario DIR scenario
   PUBLIC_DEPS matrvo_steer
   PRIVATE_DEPS $<BUILD_INTERFACE:CGAL::CGAL>)
 matrvo_layer(matrvo_world DIR world
-  PUBLIC_HEADERS world.hpp audit.hpp scene_run.hpp route_planner.hpp liveness_metrics.hpp
+  PUBLIC_HEADERS world.hpp audit.hpp scene_run.hpp route_planner.hpp route_follower.hpp
+                 liveness_metrics.hpp
                  report_json.hpp
                  matrvo.hpp
   PUBLIC_DEPS matrvo_scenario box2d::box2d

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -92,6 +93,16 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         if (rate > 0.0) st.stall_time = std::min(st.stall_time, p.max_turn / rate);
         st.turn = std::min(p.max_turn, rate * st.stall_time);
         const double near = p.near_goal * in.size;
+        // Pinned at the full turn (moved less than stall_distance over the window, so the turn
+        // finds no way round: a body hooked on a corner) for a window: the preference is
+        // reversed, to back away, for at most another window; then the full turn again.
+        const bool pinned = (in.pos - oldest).norm() < p.stall_distance;
+        if (!st.stalled || (m.stuck <= p.window && !pinned))
+            m.stuck = 0.0;
+        else if (st.turn >= p.max_turn - 1e-9 || m.stuck > 0.0)  // the cap, to rounding
+            m.stuck += dt;
+        if (m.stuck > p.window && in.remaining >= near) st.turn = std::numbers::pi;
+        if (m.stuck > 2.0 * p.window) m.stuck = 0.0;
         if (in.remaining < near) st.turn *= in.remaining / near;
         st.weight = st.parked ? p.park_gain : st.retreating ? p.retreat_weight : 1.0;
         if (st.stall_time > 0.0) {

@@ -22,6 +22,11 @@
 //   - an agent held back and pushed away from its goal (retreating: farther from it than a window
 //     ago by more than stall_distance) takes retreat_weight as its weight (1 by default; below 1
 //     the agent pushing it takes the larger share of clearing the way).
+//   - a stalled agent *pinned* at the full turn (it moved less than stall_distance over the window,
+//     so turning its preference found no way round, as a forklift whose forks straddle a pillar's
+//     corner) for a whole window backs away: its preference is reversed (a turn of pi) until the
+//     step gives it that preference (then it is free, no longer stalled) or for at most another
+//     window, after which the full turn is tried again; not within near_goal x size of the goal.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -70,6 +75,7 @@ class LivenessLayer {
         std::array<Vec2, kSamples> samples{};
         int count = 0, next = 0;
         double since_sample = 0.0;
+        double stuck = 0.0;  // s pinned at the full turn, then backing away (see above)
         LivenessStatus status;
     };
     std::vector<Memory> memory_;

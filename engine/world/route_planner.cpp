@@ -73,7 +73,7 @@ bool RoutePlanner::visible(const Vec2& p, const Vec2& q) const {
     return true;
 }
 
-bool RoutePlanner::sight_clear(const Vec2& p, const Vec2& q) const {
+bool RoutePlanner::sight_clear(const Vec2& p, const Vec2& q, double pass) const {
     if (!visible(p, q)) return false;
     const double rho = 0.5 * clearance_;
     const Vec2 d = q - p;
@@ -83,7 +83,7 @@ bool RoutePlanner::sight_clear(const Vec2& p, const Vec2& q) const {
         if ((c - p).norm() < rho || (c - q).norm() < rho) continue;
         const double t = (c - p).dot(d) / len2;
         if (t <= 0.0 || t >= 1.0) continue;  // then the nearest point is an end, >= rho away
-        if (std::abs(cross(d, c - p)) < rho * std::sqrt(len2)) return false;
+        if (std::abs(cross(d, c - p)) < pass * std::sqrt(len2)) return false;
     }
     return true;
 }

@@ -122,11 +122,11 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
         std::vector<Polygon> polys;
         for (const Obstacle& o : scenario_.obstacles) polys.push_back(o.vertices);
         for (Agent& a : agents_) {
+            a.reach = a.shape->disc.r + a.shape->disc.c.norm();
             auto it = planners_.find(a.shape.get());
-            if (it == planners_.end()) {
-                const double clearance = a.shape->disc.r + a.shape->disc.c.norm() + kRouteMargin;
-                it = planners_.emplace(a.shape.get(), RoutePlanner(polys, clearance)).first;
-            }
+            if (it == planners_.end())
+                it = planners_.emplace(a.shape.get(), RoutePlanner(polys, a.reach + kRouteMargin))
+                         .first;
             a.planner = &it->second;
         }
     }
@@ -244,7 +244,9 @@ void World::update_steering_goals() {
             ++a.next_via;
         std::optional<Vec2> target =
             a.next_via < a.via.size() ? std::optional<Vec2>(a.via[a.next_via]) : a.goal;
-        if (target && a.planner) target = a.planner->next(pos, *target, route_scratch_);
+        if (target && a.planner)
+            target = follow_route(*a.planner, a.route, pos, *target,
+                                  a.planner->next(pos, *target, route_scratch_), a.reach);
         sim_->set_goal(a.id, target);
     }
 }

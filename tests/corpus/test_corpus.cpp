@@ -6,6 +6,7 @@
 // that the list stays exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -195,6 +196,30 @@ std::vector<CorpusEntry> subset(const fs::path& dir, const std::vector<CorpusEnt
     std::vector<CorpusEntry> out;
     for (const auto& [family, b] : best) out.push_back(b.second);
     return out;
+}
+
+// Two held-out scenes that `matrvo` used to leave incomplete, each for a reason traced from its
+// recorded targets (docs/liveness_layer.md, "Tried, kept, dropped"):
+// - seed 5 c46_pillars: a wheelchair beside a pillar's corner, its route target flipping between
+//   the corner's node and the next one for the whole run (kept by the route follower now);
+// - seed 4 c45_pillars: a forklift whose forks straddle a pillar's corner, pinned at the full
+//   turn (backs away now).
+// Every agent arrives, with no exact collision and none with an obstacle.
+TEST(Corpus, HeldOutPillarScenesWithAFlipAndAHookComplete) {
+    for (const auto& [seed, file] :
+         {std::pair<std::uint64_t, std::string>{5, "c46_pillars.json"},
+          std::pair<std::uint64_t, std::string>{4, "c45_pillars.json"}}) {
+        SCOPED_TRACE(file);
+        fs::path dir;
+        const auto& all = corpus(seed, &dir);
+        const auto it = std::find_if(all.begin(), all.end(),
+                                     [&](const CorpusEntry& e) { return e.file == file; });
+        ASSERT_NE(it, all.end());
+        const SceneOutcome o = run_scene(load_scenario(dir / it->file), Method::matrvo);
+        EXPECT_TRUE(o.liveness.complete) << o.liveness.arrived << "/" << o.liveness.agents;
+        EXPECT_EQ(o.exact_collision_ticks, 0u);
+        EXPECT_EQ(o.obstacle_collision_ticks, 0u);
+    }
 }
 
 class CorpusSubset : public ::testing::TestWithParam<Method> {};

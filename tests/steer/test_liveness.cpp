@@ -288,7 +288,8 @@ TEST(Liveness, StalledOnlyWhenHeldBack) {
 }
 
 // No wind-up: after 20 s held back the stall time is the time the turn took to reach max_turn,
-// so once free the turn is gone after that same time, not after another 20 s.
+// so once free the turn is gone after that same time, not after another 20 s. The agent circles
+// its goal at 10 m (a pinwheel: moving, no progress), so it is stalled but never pinned.
 TEST(Liveness, TheTurnFadesAsFastAsItCame) {
     LivenessParams p;
     LivenessLayer layer;
@@ -297,7 +298,12 @@ TEST(Liveness, TheTurnFadesAsFastAsItCame) {
     in.has_goal = true;
     in.goal = Vec2(10, 0);
     in.remaining = 10.0;
-    for (int t = 0; t < 200; ++t) layer.update(p, std::span(&in, 1), kDt);
+    for (int t = 0; t < 200; ++t) {
+        const double a = std::numbers::pi + 0.05 * t * kDt;  // 0.5 m/s round the goal
+        in.pos = in.goal + 10.0 * Vec2(std::cos(a), std::sin(a));
+        layer.update(p, std::span(&in, 1), kDt);
+        ASSERT_LE(layer.status(0).turn, p.max_turn);  // never reversed: not pinned
+    }
     const double rate = p.turn_rate * liveness_agent_factor(p.seed, 0);
     EXPECT_NEAR(layer.status(0).stall_time, p.max_turn / rate, 1e-9);
     EXPECT_NEAR(layer.status(0).turn, p.max_turn, 1e-9);
@@ -305,6 +311,41 @@ TEST(Liveness, TheTurnFadesAsFastAsItCame) {
     const int ticks = static_cast<int>(std::ceil(p.max_turn / rate / kDt));
     for (int t = 0; t < ticks; ++t) layer.update(p, std::span(&in, 1), kDt);
     EXPECT_EQ(layer.status(0).turn, 0.0);
+}
+
+// Pinned: an agent that stands still 10 m from its goal, held back, reaches the full turn, keeps
+// it for a window (3 s), then backs away (a turn of pi: the preference reversed) for another
+// window, then takes the full turn again. Within near_goal x size of its goal it never reverses.
+TEST(Liveness, PinnedAtTheFullTurnItBacksAway) {
+    LivenessParams p;
+    std::vector<Vec2> prefs;  // the layer's preference for (1, 0), far run
+    auto run = [&](double remaining, std::vector<double>& turns) {
+        LivenessLayer layer;
+        layer.reset_slot(0);
+        LivenessLayer::AgentInput in;
+        in.has_goal = true;
+        in.goal = Vec2(remaining, 0);
+        in.remaining = remaining;
+        in.size = 0.5;
+        for (int t = 0; t < 400; ++t) {
+            layer.update(p, std::span(&in, 1), kDt);
+            turns.push_back(layer.status(0).turn);
+            prefs.push_back(liveness_preferred(layer, p, 0, Vec2(1.0, 0.0)));
+        }
+    };
+    std::vector<double> far;
+    run(10.0, far);
+    std::size_t cap = 0;
+    while (cap < far.size() && far[cap] < p.max_turn - 1e-9) ++cap;
+    ASSERT_LT(cap + 70, far.size());
+    EXPECT_NEAR(far[cap + 25], p.max_turn, 1e-9);  // 2.5 s at the full turn
+    EXPECT_EQ(far[cap + 35], std::numbers::pi);    // 3.5 s: backing away
+    EXPECT_NEAR((prefs[cap + 35] - Vec2(-1.0, 0.0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(far[cap + 55], std::numbers::pi);    // 5.5 s: still
+    EXPECT_NEAR(far[cap + 65], p.max_turn, 1e-9);  // 6.5 s: the full turn again
+    std::vector<double> near;
+    run(1.0, near);  // near_goal 4 x size 0.5 = 2 m: scaled, never reversed
+    for (const double t : near) EXPECT_LE(t, p.max_turn);
 }
 
 // Within near_goal x size of the goal the turn is scaled by distance / (near_goal x size):

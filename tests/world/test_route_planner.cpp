@@ -110,6 +110,18 @@ TEST(RoutePlanner, LegGrazingACornerIsNotClear) {
     EXPECT_EQ(rp.next(corner_node - Vec2(0.5 * c - 1e-6, 0.0), to, s), to);
 }
 
+// The pass distance of sight_clear, by hand: the segment y = 1.45 from x = -5 to x = 5 passes the
+// square's corners (+-1, 1) at 0.45: clear when corners may be passed at 0.4, not at 0.5 (nor at
+// half the clearance, 0.5, the default).
+TEST(RoutePlanner, SightClearPassesTheCornersAtTheGivenDistance) {
+    const RoutePlanner rp({square(0, 0, 1)}, 1.0);
+    const Vec2 p(-5.0, 1.45), q(5.0, 1.45);
+    EXPECT_TRUE(rp.sight_clear(p, q, 0.4));
+    EXPECT_FALSE(rp.sight_clear(p, q, 0.5));
+    EXPECT_FALSE(rp.sight_clear(p, q));
+    EXPECT_TRUE(rp.sight_clear(Vec2(-5.0, 1.55), Vec2(5.0, 1.55)));
+}
+
 TEST(RoutePlanner, WallWithDoorRoutesThroughTheDoor) {
     // A wall at x in [-0.25, 0.25] with a 2 m door at y in (-1, 1).
     const std::vector<Polygon> wall{

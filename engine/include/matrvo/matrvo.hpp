@@ -3,7 +3,8 @@
 //   shapes and CTMAT     shape_model, shape_file, shape_library, ctmat_builder, ctmat_measure
 //   steering             simulation (agent_def, method, half_plane, liveness_params)
 //   scenarios            scenario, generators, corpus
-//   physics and audit    world, audit, scene_run, route_planner, liveness_metrics
+//   physics and audit    world, audit, scene_run, route_planner, route_follower,
+//                        liveness_metrics
 //   geometry             types, tuple, polygon, broad_phase, exact_contact
 #include "matrvo/agent_def.hpp"
 #include "matrvo/audit.hpp"
@@ -20,6 +21,7 @@
 #include "matrvo/liveness_params.hpp"
 #include "matrvo/method.hpp"
 #include "matrvo/polygon.hpp"
+#include "matrvo/route_follower.hpp"
 #include "matrvo/route_planner.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/scene_run.hpp"

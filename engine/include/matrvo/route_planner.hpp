@@ -39,8 +39,14 @@ class RoutePlanner {
     // node's edge still passes the corner at that distance. Corners closer than that to p or q
     // do not count: an agent pressed against a corner, or a goal beside one, is left to the point
     // test rather than to no route at all.
-    bool sight_clear(const Vec2& p, const Vec2& q) const;
+    bool sight_clear(const Vec2& p, const Vec2& q) const {
+        return sight_clear(p, q, 0.5 * clearance_);
+    }
+    // The same with every counted corner passed at `pass` or more instead of half the clearance
+    // (the corners within half the clearance of p or q still do not count).
+    bool sight_clear(const Vec2& p, const Vec2& q, double pass) const;
     const std::vector<Vec2>& nodes() const { return nodes_; }
+    double clearance() const { return clearance_; }
 
   private:
     struct Best {

@@ -17,6 +17,7 @@
 #include "matrvo/broad_phase.hpp"
 #include "matrvo/exact_contact.hpp"
 #include "matrvo/liveness_metrics.hpp"
+#include "matrvo/route_follower.hpp"
 #include "matrvo/route_planner.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/simulation.hpp"
@@ -92,6 +93,8 @@ class World {
         std::vector<Vec2> via;                  // waypoints before it (ScenarioAgent::via)
         std::size_t next_via = 0;               // the steering goal is via[next_via] while < size
         const RoutePlanner* planner = nullptr;  // none without obstacles
+        RouteMemory route;                      // its route targets (follow_route)
+        double reach = 0.0;                     // m, the body's reach from its origin
         double goal_radius = 0.5;
         void* body = nullptr;  // b2Body*, kept opaque so that Box2D stays out of this header
     };
