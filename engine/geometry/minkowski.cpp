@@ -1,6 +1,7 @@
 #include "geometry/minkowski.hpp"
 
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace matrvo {
@@ -124,7 +125,7 @@ void tuple_minkowski_difference(const Circle& b0, const Circle& b1, const Circle
     tuple_hull_difference(hb, ha, out);
 }
 
-void tuple_hull_difference(const TupleHull& b, const TupleHull& a, TupleSum& out) {
+void tuple_hull_difference_by_angles(const TupleHull& b, const TupleHull& a, TupleSum& out) {
     if (b.size() != 2 || a.size() != 2) {
         difference(b.view(), a.view(), out);
         return;
@@ -163,6 +164,21 @@ void tuple_hull_difference(const TupleHull& b, const TupleHull& a, TupleSum& out
             ++ia;
         }
     }
+}
+
+void tuple_hull_difference(const TupleHull& b, const TupleHull& a, TupleSum& out) {
+    if (b.size() != 2 || a.size() != 2) {
+        difference(b.view(), a.view(), out);
+        return;
+    }
+    Circle circle[4];
+    Vec2 normal[4];
+    if (!tuple_hull_difference_apart(b, a, circle, normal)) {
+        tuple_hull_difference_by_angles(b, a, out);
+        return;
+    }
+    out.clear();
+    for (int k = 0; k < 4; ++k) out.push(circle[k], normal[k]);
 }
 
 }  // namespace matrvo

@@ -128,6 +128,54 @@ TEST(Minkowski, TupleHullDifferenceMatchesGeneralMerge) {
     EXPECT_GT(exact, 15000);
 }
 
+// The merge order read from signs of cross products against the merge by pseudo-angles it
+// replaced: the same circles and normals, bit for bit, ties and near-ties included (those fall
+// back to the pseudo-angles: A a rotated copy of B by a half-turn plus 0 or 1e-13 .. 1e-5 rad,
+// which makes the two tuples' normals parallel or nearly so, and nearly nested tuples).
+TEST(Minkowski, TupleHullDifferenceEqualsTheMergeByAnglesBitForBit) {
+    std::mt19937 rng(8080);
+    std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi), frac(0.0, 1.0);
+    int sums_of_four = 0, smaller = 0;
+    for (int trial = 0; trial < 100000; ++trial) {
+        auto b = random_circles(rng, 2, trial % 4 == 0);
+        auto a = random_circles(rng, 2, trial % 6 == 0);
+        if (trial % 17 == 0) b[1] = b[0];
+        if (trial % 3 == 1) {
+            const double t = trial % 9 == 1 ? std::numbers::pi
+                             : trial % 9 == 4
+                                 ? ang(rng)
+                                 : std::numbers::pi + (frac(rng) < 0.5 ? -1 : 1) *
+                                                          std::pow(10.0, -5.0 - 8.0 * frac(rng));
+            const Vec2 o(ang(rng), ang(rng));
+            for (int k = 0; k < 2; ++k)
+                a[k] = {rotate(b[k].c, std::cos(t), std::sin(t)) + o, b[k].r};
+        }
+        if (trial % 11 == 0)
+            a[1].r =
+                a[0].r + (a[1].c - a[0].c).norm() * (1 - std::pow(10.0, -3.0 - 10.0 * frac(rng)));
+        TupleHull hb, ha;
+        tuple_hull(b[0], b[1], hb);
+        tuple_hull(a[0], a[1], ha);
+        const double h = ang(rng);
+        hb.transform(std::cos(h), std::sin(h), Vec2(1, 2));
+        ha.transform(std::cos(h), std::sin(h), Vec2(1, 2));
+        TupleSum fast, by_angles;
+        tuple_hull_difference(hb, ha, fast);
+        tuple_hull_difference_by_angles(hb, ha, by_angles);
+        ASSERT_EQ(fast.size(), by_angles.size()) << trial;
+        for (int k = 0; k < fast.size(); ++k) {
+            // Bit for bit: operator== on doubles, and no NaN here.
+            ASSERT_EQ(fast.circle(k).c, by_angles.circle(k).c) << trial;
+            ASSERT_EQ(fast.circle(k).r, by_angles.circle(k).r) << trial;
+            ASSERT_EQ(fast.normal(k), by_angles.normal(k)) << trial;
+        }
+        sums_of_four += fast.size() == 4;
+        smaller += hb.size() == 2 && ha.size() == 2 && fast.size() < 4;
+    }
+    EXPECT_GT(sums_of_four, 70000);
+    EXPECT_GT(smaller, 3000);  // ties merged into one edge: the fallback was taken
+}
+
 TEST(Minkowski, ContainsPointDifferences) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(0.0, 1.0);
