@@ -1,6 +1,7 @@
 #include "steer/velocity_obstacle.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -186,6 +187,152 @@ VoNearest vo_nearest_sized(const CircleHullView& m, const Vec2& v, double tau, d
     return r;
 }
 
+// The front-face run of a four-circle hull from its visibility mask (bit k: segment k seen from
+// the origin): the circle of the left leg (first), the circle of the right leg (after) and the
+// number of circles of the front, as cone_legs<4> finds them; circles = 0 where the mask is not
+// one run of one to three segments (none or all seen: a search; two runs: the collision case).
+struct Run4 {
+    unsigned char first, after, circles;
+};
+constexpr std::array<Run4, 16> run4_table() {
+    std::array<Run4, 16> t{};
+    for (int mask = 0; mask < 16; ++mask) {
+        int first = -1, after = -1, runs = 0, visible = 0;
+        bool prev = (mask >> 3) & 1;
+        for (int k = 0; k < 4; ++k) {
+            const bool vis = (mask >> k) & 1;
+            visible += vis;
+            if (vis && !prev) first = k, ++runs;
+            if (!vis && prev) after = k;
+            prev = vis;
+        }
+        if (runs == 1 && visible < 4)
+            t[mask] = {static_cast<unsigned char>(first), static_cast<unsigned char>(after),
+                       static_cast<unsigned char>((after - first + 4) % 4 + 1)};
+    }
+    return t;
+}
+constexpr std::array<Run4, 16> kRun4 = run4_table();
+
+// The VO of a four-circle sum M outside the collision case: vo_nearest_sized<4> on plain arrays,
+// every operation the same as there (the same operands in the same order, so the same bits),
+// without the hull's container and the cyclic index arithmetic of the general loops. The legs
+// touch circles kl and kr and the front face has `circles` circles from kl on (cone_legs<4>'s
+// Front). tl, lens and invs: |c|^2 - r^2, its square root and 1 / |c|^2 of every circle,
+// computed beforehand. Returns false (writing nothing) where rounding makes it the collision
+// case.
+inline bool sum4_vo_outside(int kl, int kr, int circles, const Circle* mc, const Vec2* mn,
+                            const double* tl, const double* lens, const double* invs, const Vec2& v,
+                            double tau, VoNearest& out) {
+    // Legs (cone_legs; disc_legs when kl == kr: the same formulas on one circle).
+    if (!(tl[kl] > 0.0) || !(tl[kr] > 0.0)) return false;
+    const Circle& l = mc[kl];
+    const Circle& r = mc[kr];
+    const double lx = l.c.x(), ly = l.c.y(), rx = r.c.x(), ry = r.c.y();
+    const double left_len = lens[kl], right_len = lens[kr];
+    const double il = invs[kl], ir = invs[kr];
+    const double ldx = (left_len * lx - l.r * ly) * il, ldy = (left_len * ly + l.r * lx) * il;
+    const double rdx = (right_len * rx + r.r * ry) * ir, rdy = (right_len * ry - r.r * rx) * ir;
+    if (!(rdx * ldy - rdy * ldx > 0.0)) return false;
+    // nearest_on_cone in M's scale: p = v tau.
+    const double px = v.x() * tau, py = v.y() * tau;
+    double bd2 = std::numeric_limits<double>::infinity(), bqx = 0.0, bqy = 0.0, bnx = 1.0,
+           bny = 0.0;
+    const auto take = [&](double qx, double qy, double nx, double ny) {
+        const double ex = px - qx, ey = py - qy;
+        const double d2 = ex * ex + ey * ey;
+        if (d2 < bd2) bd2 = d2, bqx = qx, bqy = qy, bnx = nx, bny = ny;
+    };
+    const double pl = px * ldx + py * ldy, pr = px * rdx + py * rdy;
+    const double sl = pl < left_len ? left_len : pl;  // std::max(pl, left_len)
+    take(sl * ldx, sl * ldy, -ldy, ldx);
+    const double sr = pr < right_len ? right_len : pr;
+    take(sr * rdx, sr * rdy, rdy, -rdx);
+    const bool beyond = (ldx * py - ldy * px > 0.0 && pl >= left_len) ||
+                        (px * rdy - py * rdx > 0.0 && pr >= right_len);
+    if (!beyond) {
+        for (int j = 0; j < circles; ++j) {
+            const int k = (kl + j) & 3;
+            const Circle& c = mc[k];
+            const double cx = c.c.x(), cy = c.c.y();
+            const double dx = px - cx, dy = py - cy;
+            if (cx * dx + cy * dy < 0.0 &&
+                in_normal_interval(Vec2(dx, dy), mn[(k + 3) & 3], mn[k])) {
+                const double len = std::sqrt(dx * dx + dy * dy);
+                if (len > 0.0) {
+                    const double inv = 1.0 / len;
+                    const double ux = dx * inv, uy = dy * inv;
+                    if (cx * ux + cy * uy + c.r < 0.0) take(cx + c.r * ux, cy + c.r * uy, ux, uy);
+                }
+            }
+            if (j + 1 == circles) break;
+            // Tangent segment k, from circle k to the next.
+            const double nx = mn[k].x(), ny = mn[k].y();
+            const Circle& c2 = mc[(k + 1) & 3];
+            const double ax = cx + c.r * nx, ay = cy + c.r * ny;
+            const double abx = c2.c.x() + c2.r * nx - ax, aby = c2.c.y() + c2.r * ny - ay;
+            const double ab2 = abx * abx + aby * aby;
+            double t = 0.0;
+            if (ab2 > 0.0) {
+                t = ((px - ax) * abx + (py - ay) * aby) / ab2;
+                t = t < 0.0 ? 0.0 : (1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
+            }
+            take(ax + t * abx, ay + t * aby, nx, ny);
+        }
+    }
+    out.u = Vec2(bqx / tau - v.x(), bqy / tau - v.y());
+    out.normal = Vec2(bnx, bny);
+    out.overlapping = false;
+    out.inside = (px - bqx) * bnx + (py - bqy) * bny <= 0.0;
+    return true;
+}
+
+// vo_nearest for a four-circle sum outside the collision case (false: the collision case, or
+// where rounding makes it one; the caller then runs vo_nearest, which finds the same).
+bool tuple_sum_vo_outside(const Circle* mc, const Vec2* mn, const Vec2& v, double tau,
+                          VoNearest& out) {
+    // The legs' square roots and reciprocals for every circle, two circles per vector operation
+    // (IEEE square roots and quotients: the same bits as one at a time), started before the
+    // visibility says which two circles the legs touch, so that their latency overlaps it.
+    const Eigen::Array2d x01(mc[0].c.x(), mc[1].c.x()), y01(mc[0].c.y(), mc[1].c.y()),
+        r01(mc[0].r, mc[1].r), x23(mc[2].c.x(), mc[3].c.x()), y23(mc[2].c.y(), mc[3].c.y()),
+        r23(mc[2].r, mc[3].r);
+    const Eigen::Array2d d01 = x01 * x01 + y01 * y01, d23 = x23 * x23 + y23 * y23;
+    const Eigen::Array2d t01 = d01 - r01 * r01, t23 = d23 - r23 * r23;
+    const Eigen::Array2d len01 = t01.sqrt(), len23 = t23.sqrt();  // NaN where t <= 0: unused
+    const Eigen::Array2d inv01 = d01.inverse(), inv23 = d23.inverse();
+    const double tl[4] = {t01(0), t01(1), t23(0), t23(1)};
+    const double lens[4] = {len01(0), len01(1), len23(0), len23(1)};
+    const double invs[4] = {inv01(0), inv01(1), inv23(0), inv23(1)};
+    // Segment k is seen from the origin when h(normal[k]) < 0 (cone_legs).
+    const Eigen::Array2d h01 = x01 * Eigen::Array2d(mn[0].x(), mn[1].x()) +
+                               y01 * Eigen::Array2d(mn[0].y(), mn[1].y()) + r01,
+                         h23 = x23 * Eigen::Array2d(mn[2].x(), mn[3].x()) +
+                               y23 * Eigen::Array2d(mn[2].y(), mn[3].y()) + r23;
+    const unsigned mask = unsigned(h01(0) < 0.0) | unsigned(h01(1) < 0.0) << 1 |
+                          unsigned(h23(0) < 0.0) << 2 | unsigned(h23(1) < 0.0) << 3;
+    // One run of seen segments (cone_legs<4>: the left leg touches its first circle, the right
+    // leg the one after its last segment; the front face has the run's circles).
+    int kl = kRun4[mask].first, kr = kRun4[mask].after, circles = kRun4[mask].circles;
+    if (circles == 0) {
+        if (mask != 0 && mask != 15) return false;  // two runs: the collision case
+        // No segment seen: the front is the one arc whose normal interval holds the direction
+        // to the origin; every segment seen: the circle whose interval exceeds a half-turn, all
+        // the way round (cone_legs' search).
+        kl = -1;
+        for (int k = 0; k < 4 && kl < 0; ++k) {
+            const Vec2& n_in = mn[(k + 3) & 3];
+            const Vec2& n_out = mn[k];
+            if (mask == 0 ? in_normal_interval(-mc[k].c, n_in, n_out) : cross(n_in, n_out) < 0.0)
+                kl = k;
+        }
+        if (kl < 0) return false;  // the origin is in M
+        kr = kl;
+        circles = mask == 0 ? 1 : 5;
+    }
+    return sum4_vo_outside(kl, kr, circles, mc, mn, tl, lens, invs, v, tau, out);
+}
+
 }  // namespace
 
 VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt) {
@@ -205,6 +352,11 @@ VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double 
     }
 }
 
+VoNearest vo_nearest_general(const CircleHullView& m, const Vec2& v, double tau, double dt) {
+    if (m.size < 2) return vo_nearest(m, v, tau, dt);  // no loop for zero or one circle
+    return vo_nearest_sized<0>(m, v, tau, dt);
+}
+
 HalfPlane hull_half_plane(const CircleHullView& m, const VoQuery& q) {
     return half_plane_from(q.v_a, vo_nearest(m, q.v_a - q.v_b, q.tau, q.dt), q.share);
 }
@@ -218,6 +370,16 @@ VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, co
 
 VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2& v, double tau,
                              double dt) {
+    // The fused kernel (the header): it answers what the path below answers, bit for bit.
+    if (a.size() == 2 && b.size() == 2) {
+        Circle mc[4];
+        Vec2 mn[4];
+        if (tuple_hull_difference_apart(b, a, mc, mn)) {
+            VoNearest r;
+            if (tuple_sum_vo_outside(mc, mn, v, tau, r)) return r;
+            return vo_nearest(CircleHullView{mc, mn, 4}, v, tau, dt);
+        }
+    }
     TupleSum m;
     tuple_hull_difference(b, a, m);
     return vo_nearest(m.view(), v, tau, dt);

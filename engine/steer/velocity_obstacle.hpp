@@ -22,6 +22,9 @@ struct VoNearest {
 
 // tau > 0 is the horizon, dt > 0 the time step used when the shapes already overlap.
 VoNearest vo_nearest(const CircleHullView& m, const Vec2& v, double tau, double dt);
+// The same through the loops for any hull size (no instance unrolled for a small size): the same
+// answers; the reference of the tests of the specialised kernels.
+VoNearest vo_nearest_general(const CircleHullView& m, const Vec2& v, double tau, double dt);
 
 // The same for one disc M = disc(c, r) in closed form (the ORCA case): the cone's two legs and
 // its arc are told apart by the angle of v tau - c, so there is no candidate search. It answers
@@ -56,6 +59,10 @@ struct VoQuery {
 // (pair_vos.hpp).
 VoNearest tuple_pair_vo(const Circle& a0, const Circle& a1, const Circle& b0, const Circle& b1,
                         const Vec2& v, double tau, double dt);
+// For two 2-circle hulls a fused kernel: the four circles of the sum straight into the VO of four
+// circles (tuple_hull_difference_apart, then the cone of a four-circle sum on plain arrays),
+// the same bits as tuple_hull_difference followed by vo_nearest, which it falls back to near a
+// tie of the sum's normals and in the collision case (tests/steer/test_tuple_pair_kernel.cpp).
 VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2& v, double tau,
                              double dt);
 
