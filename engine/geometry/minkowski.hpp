@@ -55,11 +55,12 @@ inline bool tuple_hull_difference_apart(const TupleHull& b, const TupleHull& a, 
     // ulps), so |cross| > 1.000001e-9 is apart whatever the dot product; only otherwise (nearly
     // parallel or opposed, rare) are the dot products needed. False for NaN.
     constexpr double kApart = 1e-9;
-    const auto clear = [](double c) { return std::abs(c) > 1.000001 * kApart; };
+    // (unsigned, not bool: bitwise & and |, no branch per comparison)
+    const auto clear = [](double c) { return unsigned(std::abs(c) > 1.000001 * kApart); };
     if (!(clear(c_r0) & clear(c_r1) & clear(c_0b) & clear(c_1b) & clear(c_01))) {
         const auto apart = [](double c, double x0, double x1, double y0, double y1) {
             const double d = x0 * y0 + x1 * y1;
-            return (d < 0.0) | (std::abs(c) > kApart * d);
+            return unsigned(d < 0.0) | unsigned(std::abs(c) > kApart * d);
         };
         if (!(apart(c_r0, rx, ry, m0x, m0y) & apart(c_r1, rx, ry, m1x, m1y) &
               apart(c_0b, m0x, m0y, bx, by) & apart(c_1b, m1x, m1y, bx, by) &
