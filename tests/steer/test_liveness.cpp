@@ -313,6 +313,16 @@ TEST(Liveness, TheTurnFadesAsFastAsItCame) {
     EXPECT_EQ(layer.status(0).turn, 0.0);
 }
 
+// A held-back agent with a 0.5 m body standing at the origin, `remaining` m from its goal.
+LivenessLayer::AgentInput standing_before_goal(double remaining) {
+    LivenessLayer::AgentInput in;
+    in.has_goal = true;
+    in.goal = Vec2(remaining, 0);
+    in.remaining = remaining;
+    in.size = 0.5;
+    return in;
+}
+
 // Pinned: an agent that stands still 10 m from its goal, held back, reaches the full turn, keeps
 // it for a window (3 s), then backs away (a turn of pi: the preference reversed) for another
 // window, then takes the full turn again. Within near_goal x size of its goal it never reverses.
@@ -322,11 +332,7 @@ TEST(Liveness, PinnedAtTheFullTurnItBacksAway) {
     auto run = [&](double remaining, std::vector<double>& turns) {
         LivenessLayer layer;
         layer.reset_slot(0);
-        LivenessLayer::AgentInput in;
-        in.has_goal = true;
-        in.goal = Vec2(remaining, 0);
-        in.remaining = remaining;
-        in.size = 0.5;
+        const LivenessLayer::AgentInput in = standing_before_goal(remaining);
         for (int t = 0; t < 400; ++t) {
             layer.update(p, std::span(&in, 1), kDt);
             turns.push_back(layer.status(0).turn);
@@ -355,11 +361,7 @@ TEST(Liveness, TheTurnShrinksBesideTheGoal) {
     auto turn_at = [&](double remaining) {
         LivenessLayer layer;
         layer.reset_slot(0);
-        LivenessLayer::AgentInput in;
-        in.has_goal = true;
-        in.goal = Vec2(remaining, 0);
-        in.remaining = remaining;
-        in.size = 0.5;
+        const LivenessLayer::AgentInput in = standing_before_goal(remaining);
         for (int t = 0; t < 60; ++t) layer.update(p, std::span(&in, 1), kDt);
         return layer.status(0).turn;
     };
