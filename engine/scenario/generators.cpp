@@ -25,7 +25,7 @@ ScenarioAgent make_agent(const Generator& g, const AgentParams& defaults, int k,
 
 double shape_radius(const ShapeSet& shapes, const std::string& name) {
     const ShapeModel& m = *shapes.at(name);
-    return m.disc.r + m.disc.c.norm();  // bounding disc about the local origin
+    return m.reach();
 }
 
 void ring(const Generator& g, const AgentParams& d, std::vector<ScenarioAgent>& out) {

@@ -649,7 +649,7 @@ LoadedScenario prepare_scenario(const Scenario& s, const std::filesystem::path& 
         const ScenarioAgent& a = out.agents[i];
         place_pieces(local_pieces[a.shape], Pose{a.position, a.heading}, placed[i]);
         const ShapeModel& m = *out.shapes[a.shape];
-        reach[i] = m.disc.r + m.disc.c.norm();
+        reach[i] = m.reach();
         for (std::size_t k = 0; k < obstacle_pieces.size(); ++k) {
             if (outlines_overlap(placed[i], obstacle_pieces[k]))
                 throw InputError(f, where[i] + "/position",

@@ -99,7 +99,7 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
                                    : kDefaultDensity;
         add_fixtures(body, *ag.local, density);
         ag.body = body;
-        reach_.push_back(ag.shape->disc.r + ag.shape->disc.c.norm());
+        reach_.push_back(ag.shape->reach());
         agents_.push_back(std::move(ag));
     }
     for (const Obstacle& o : scenario_.obstacles) {
@@ -122,10 +122,11 @@ World::World(const LoadedScenario& sc, const WorldOptions& options)
         std::vector<Polygon> polys;
         for (const Obstacle& o : scenario_.obstacles) polys.push_back(o.vertices);
         for (Agent& a : agents_) {
-            a.reach = a.shape->disc.r + a.shape->disc.c.norm();
             auto it = planners_.find(a.shape.get());
             if (it == planners_.end())
-                it = planners_.emplace(a.shape.get(), RoutePlanner(polys, a.reach + kRouteMargin))
+                it = planners_
+                         .emplace(a.shape.get(),
+                                  RoutePlanner(polys, a.shape->reach() + kRouteMargin))
                          .first;
             a.planner = &it->second;
         }
@@ -246,7 +247,7 @@ void World::update_steering_goals() {
             a.next_via < a.via.size() ? std::optional<Vec2>(a.via[a.next_via]) : a.goal;
         if (target && a.planner)
             target = follow_route(*a.planner, a.route, pos, *target,
-                                  a.planner->next(pos, *target, route_scratch_), a.reach);
+                                  a.planner->next(pos, *target, route_scratch_), reach_[i]);
         sim_->set_goal(a.id, target);
     }
 }

@@ -56,7 +56,7 @@ void fit_camera(const SceneView& view, Camera& camera) {
         hi = hi.cwiseMax(p + Vec2(r, r));
     };
     for (const AgentView& a : view.agents) {
-        const double r = a.shape ? a.shape->disc.c.norm() + a.shape->disc.r : 1.0;
+        const double r = a.shape ? a.shape->reach() : 1.0;
         grow(a.position, r);
         if (a.has_goal) grow(a.goal, r);
     }

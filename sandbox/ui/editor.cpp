@@ -47,8 +47,7 @@ void Editor::fit_view() {
     };
     for (const ScenarioAgent& a : p.agents) {
         const auto it = p.shapes.find(a.shape);
-        const double r =
-            it != p.shapes.end() ? it->second->disc.c.norm() + it->second->disc.r : 1.0;
+        const double r = it != p.shapes.end() ? it->second->reach() : 1.0;
         grow(a.position, r);
         if (a.goal) grow(*a.goal, r);
     }

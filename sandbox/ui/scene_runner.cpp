@@ -38,7 +38,7 @@ double bounding_radius(const ShapeModel& s) {
     double r = 0.0;
     for (const Vec2& v : s.outline) r = std::max(r, v.norm());
     for (const Circle& c : s.ctmat.circles) r = std::max(r, c.c.norm() + c.r);
-    r = std::max(r, s.disc.c.norm() + s.disc.r);
+    r = std::max(r, s.reach());
     r = std::max(r, s.ellipse.c.norm() + s.ellipse.a);
     return r;
 }

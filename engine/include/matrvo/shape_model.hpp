@@ -35,6 +35,10 @@ struct ShapeModel {
     Ctmat ctmat;        // union of tuples contains the outline (Theorem 1)
     Circle disc;        // minimum enclosing disc
     Ellipse ellipse;    // minimum enclosing ellipse
+
+    // m, how far the body reaches from its local origin: the enclosing disc's radius plus the
+    // disc centre's offset from the origin (the radius of a disc about the origin holding it).
+    double reach() const { return disc.r + disc.c.norm(); }
 };
 
 }  // namespace matrvo

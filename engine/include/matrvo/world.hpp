@@ -94,7 +94,6 @@ class World {
         std::size_t next_via = 0;               // the steering goal is via[next_via] while < size
         const RoutePlanner* planner = nullptr;  // none without obstacles
         RouteMemory route;                      // its route targets (follow_route)
-        double reach = 0.0;                     // m, the body's reach from its origin
         double goal_radius = 0.5;
         void* body = nullptr;  // b2Body*, kept opaque so that Box2D stays out of this header
     };
