@@ -10,6 +10,17 @@ using json = nlohmann::json;
 json or_null(double v) {
     return v >= 0.0 ? json(v) : json(nullptr);
 }
+
+// The agent pairs whose exact outlines intersected, in pair order.
+json collisions_json(const RunStats& st, double dt) {
+    json rows = json::array();
+    for (const auto& [pr, c] : st.exact_collision_pairs)
+        rows.push_back({{"a", pr.first},
+                        {"b", pr.second},
+                        {"first_time", c.first_tick * dt},
+                        {"ticks", c.ticks}});
+    return rows;
+}
 }  // namespace
 
 json liveness_json(const LivenessSummary& s) {
@@ -59,6 +70,7 @@ json run_json(const LoadedScenario& sc, const World& world, int threads) {
             {"completion_time", or_null(st.completion_time)},
             {"exact_collision_pairs", st.exact_collision_pairs.size()},
             {"exact_collision_ticks", st.exact_collision_ticks},
+            {"collisions", collisions_json(st, world.time_step())},
             {"obstacle_collision_ticks", st.obstacle_collision_ticks},
             {"skin_contact_ticks", st.skin_contact_ticks},
             {"mean_step_ms", st.ticks ? st.total_step_ms / st.ticks : 0.0},

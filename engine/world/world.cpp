@@ -260,7 +260,11 @@ void World::count_contacts() {
                              placed_[static_cast<std::size_t>(j)]))
             colliding_.emplace_back(i, j);
     stats_.exact_collision_ticks += colliding_.size();
-    for (const auto& pr : colliding_) stats_.exact_collision_pairs.insert(pr);
+    for (const auto& pr : colliding_) {
+        auto [it, first] = stats_.exact_collision_pairs.try_emplace(pr);
+        if (first) it->second.first_tick = stats_.ticks;
+        ++it->second.ticks;
+    }
     for (std::size_t i = 0; i < agents_.size(); ++i)
         for (std::size_t k = 0; k < obstacle_pieces_.size(); ++k) {
             if ((centres_[i] - obstacle_centre_[k]).norm() > reach_[i] + obstacle_reach_[k])

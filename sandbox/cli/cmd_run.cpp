@@ -121,8 +121,11 @@ int run(const RunArgs& a) {
                   << "exact collisions:  " << st.exact_collision_pairs.size() << " pairs, "
                   << st.exact_collision_ticks
                   << " pair-ticks (agent-obstacle pair-ticks: " << st.obstacle_collision_ticks
-                  << ")\n"
-                  << "box2d skin contacts: " << st.skin_contact_ticks
+                  << ")\n";
+        for (const auto& [pr, c] : st.exact_collision_pairs)
+            std::cout << "  agents " << pr.first << " and " << pr.second << ": from "
+                      << c.first_tick * sc.scenario.time_step << " s, " << c.ticks << " ticks\n";
+        std::cout << "box2d skin contacts: " << st.skin_contact_ticks
                   << " fixture-pair-ticks (gap < 2 cm; not collisions)\n"
                   << "step time:         mean " << mean_ms << " ms, max " << st.max_step_ms
                   << " ms\n";

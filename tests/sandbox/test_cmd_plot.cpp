@@ -160,6 +160,11 @@ TEST(CmdPlot, RunMarksTheCollisionsTheJsonCounts) {
     const auto j = nlohmann::json::parse(r.out);
     // The two head-on pucks touch (one pair); the third never meets anyone.
     ASSERT_EQ(j["exact_collision_pairs"], 1);
+    ASSERT_EQ(j["collisions"].size(), 1u);  // the pair, when first, and for how long
+    EXPECT_EQ(j["collisions"][0]["a"], 0);
+    EXPECT_EQ(j["collisions"][0]["b"], 1);
+    EXPECT_EQ(j["collisions"][0]["ticks"], j["exact_collision_ticks"]);
+    EXPECT_GT(j["collisions"][0]["first_time"].get<double>(), 2.0);  // 5 m apart at 2 m/s
     const std::string s = slurp(svg);
     EXPECT_TRUE(balanced_svg(s));
     EXPECT_EQ(strokes_of_width(s, matrvo::cli::plot::kTrajectoryWidth), 3);

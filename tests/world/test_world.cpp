@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include "matrvo/audit.hpp"
+#include "matrvo/exact_contact.hpp"
 #include "matrvo/input_error.hpp"
 #include "matrvo/scenario.hpp"
 #include "matrvo/world.hpp"
@@ -291,6 +293,46 @@ TEST(World, AgentsRouteAroundObstaclesInTheirWay) {
     EXPECT_TRUE(w.at_goal(0));
     EXPECT_GT(max_abs_y, 4.0);  // went round a corner of the block
     EXPECT_EQ(w.stats().obstacle_collision_ticks, 0u);
+}
+
+// The per-pair collision record against a brute-force check of every pair at every tick: two
+// pedestrians (0.30 m deep) walking head-on at up to 1 m/s each with no neighbour seen, a third
+// far away. Their chests meet when the origins are about 0.3 m apart: not before 2.85 s (5.7 m at
+// 2 m/s closing); Box2D then holds them in contact.
+TEST(World, CollisionRecordsAreThoseOfABruteForceCheck) {
+    const LoadedScenario sc = scenario_text("pucks.json", R"({"name": "pucks", "duration": 6,
+        "params": {"max_neighbours": 0, "time_step": 0.1},
+        "agent_defaults": {"max_speed": 1.0, "pref_speed": 1.0, "goal_radius": 0.2},
+        "agents": [{"shape": "pedestrian", "position": [0, 0], "goal": [6, 0]},
+                   {"shape": "pedestrian", "position": [6, 0], "goal": [0, 0], "heading": 3.14159},
+                   {"shape": "pedestrian", "position": [0, -10], "goal": [6, -10]}]})");
+    World w(sc, WorldOptions{Method::matrvo, 1});
+    std::map<std::pair<int, int>, PairCollision> brute;
+    std::size_t pair_ticks = 0;
+    for (int t = 1; t <= sc.scenario.steps(); ++t) {
+        w.step();
+        for (std::size_t i = 0; i < w.agent_count(); ++i)
+            for (std::size_t j = i + 1; j < w.agent_count(); ++j)
+                if (outlines_overlap(w.placed_pieces(i), w.placed_pieces(j))) {
+                    auto [it, first] = brute.try_emplace({int(i), int(j)});
+                    if (first) it->second.first_tick = t;
+                    ++it->second.ticks;
+                    ++pair_ticks;
+                }
+    }
+    const auto& rec = w.stats().exact_collision_pairs;
+    ASSERT_EQ(rec.size(), brute.size());
+    ASSERT_EQ(rec.size(), 1u);
+    EXPECT_EQ(rec.begin()->first, std::make_pair(0, 1));
+    for (const auto& [pr, c] : brute) {
+        ASSERT_TRUE(rec.count(pr));
+        EXPECT_EQ(rec.at(pr).first_tick, c.first_tick);
+        EXPECT_EQ(rec.at(pr).ticks, c.ticks);
+    }
+    EXPECT_EQ(w.stats().exact_collision_ticks, pair_ticks);
+    const double first = rec.begin()->second.first_tick * sc.scenario.time_step;
+    EXPECT_GE(first, 2.8);  // not before the bodies can reach each other
+    EXPECT_LE(first, 3.5);
 }
 
 // Waypoints are visited in order before the goal.

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <set>
 #include <span>
 #include <utility>
 #include <vector>
@@ -29,11 +28,18 @@ struct WorldOptions {
     int threads = 1;
 };
 
+// One pair of agents whose exact outlines intersected: when first, and for how many ticks.
+struct PairCollision {
+    int first_tick = 0;     // the tick (1-based, as RunStats::ticks) of the first overlap
+    std::size_t ticks = 0;  // ticks with the outlines intersecting
+};
+
 // Cumulative counters since the world was created.
 struct RunStats {
     int ticks = 0;
     std::size_t exact_collision_ticks = 0;  // pair-ticks whose exact outlines intersect
-    std::set<std::pair<int, int>> exact_collision_pairs;  // distinct agent pairs (i < j)
+    // Distinct agent pairs (i < j, agent indices in scenario order) that ever intersected.
+    std::map<std::pair<int, int>, PairCollision> exact_collision_pairs;
     std::size_t obstacle_collision_ticks = 0;  // agent-obstacle pair-ticks, exact outlines
     std::size_t skin_contact_ticks = 0;        // agent pairs Box2D reports touching (2 cm skin)
     double total_step_ms = 0.0;                // steering + physics, all ticks
