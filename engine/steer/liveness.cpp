@@ -101,7 +101,15 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
             m.stuck = 0.0;
         else if (st.turn >= p.max_turn - 1e-9 || m.stuck > 0.0)  // the cap, to rounding
             m.stuck += dt;
-        if (m.stuck > p.window && in.remaining >= near) st.turn = std::numbers::pi;
+        // Beside its goal an agent that has never reached it does not back away (it would leave
+        // the goal it is closing in on); one that has been at this goal and was pushed off does,
+        // with the reversal scaled down like the turn.
+        if (in.at_goal) {
+            m.arrived = true;
+            m.arrived_at = in.goal;
+        }
+        const bool returning = m.arrived && m.arrived_at == in.goal;
+        if (m.stuck > p.window && (in.remaining >= near || returning)) st.turn = std::numbers::pi;
         if (m.stuck > 2.0 * p.window) m.stuck = 0.0;
         if (in.remaining < near) st.turn *= in.remaining / near;
         st.weight = st.parked ? p.park_gain : st.retreating ? p.retreat_weight : 1.0;

@@ -26,7 +26,9 @@
 //     so turning its preference found no way round, as a forklift whose forks straddle a pillar's
 //     corner) for a whole window backs away: its preference is reversed (a turn of pi) until the
 //     step gives it that preference (then it is free, no longer stalled) or for at most another
-//     window, after which the full turn is tried again; not within near_goal x size of the goal.
+//     window, after which the full turn is tried again; within near_goal x size of the goal only
+//     an agent that has been at this same goal before (pushed off it) backs away, the reversal
+//     scaled down like the turn.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -75,7 +77,9 @@ class LivenessLayer {
         std::array<Vec2, kSamples> samples{};
         int count = 0, next = 0;
         double since_sample = 0.0;
-        double stuck = 0.0;  // s pinned at the full turn, then backing away (see above)
+        double stuck = 0.0;    // s pinned at the full turn, then backing away (see above)
+        bool arrived = false;  // has been at a goal since the slot was (re)used: arrived_at
+        Vec2 arrived_at = Vec2::Zero();
         LivenessStatus status;
     };
     std::vector<Memory> memory_;

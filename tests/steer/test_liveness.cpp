@@ -354,6 +354,40 @@ TEST(Liveness, PinnedAtTheFullTurnItBacksAway) {
     for (const double t : near) EXPECT_LE(t, p.max_turn);
 }
 
+// Pushed off its goal: the same standing agent 1 m from its goal (inside near_goal x size = 2 m)
+// backs away once pinned if it has stood at that goal before, the reversal scaled like the turn
+// (pi x 1 m / 2 m: its preference for (1, 0) becomes (0, -1)); if it stood at another goal, or
+// never arrived, it does not (its turn stays below the full turn, scaled).
+TEST(Liveness, PushedOffItsGoalItBacksAwayBesideIt) {
+    LivenessParams p;
+    auto run = [&](const Vec2& was_at, double& largest, Vec2& pref_at_largest) {
+        LivenessLayer layer;
+        layer.reset_slot(0);
+        LivenessLayer::AgentInput in = standing_before_goal(1.0);
+        LivenessLayer::AgentInput parked = in;
+        parked.goal = was_at;
+        parked.pos = was_at;
+        parked.remaining = 0.0;
+        parked.at_goal = true;
+        for (int t = 0; t < 10; ++t) layer.update(p, std::span(&parked, 1), kDt);
+        largest = 0.0;
+        for (int t = 0; t < 400; ++t) {
+            layer.update(p, std::span(&in, 1), kDt);
+            if (layer.status(0).turn > largest) {
+                largest = layer.status(0).turn;
+                pref_at_largest = liveness_preferred(layer, p, 0, Vec2(1.0, 0.0));
+            }
+        }
+    };
+    double turn = 0.0;
+    Vec2 pref = Vec2::Zero();
+    run(Vec2(1.0, 0.0), turn, pref);  // it stood at this goal
+    EXPECT_NEAR(turn, 0.5 * std::numbers::pi, 1e-12);
+    EXPECT_NEAR((pref - Vec2(0.0, -1.0)).norm(), 0.0, 1e-12);
+    run(Vec2(5.0, 0.0), turn, pref);  // at another goal: as if it had never arrived
+    EXPECT_NEAR(turn, 0.5 * p.max_turn, 1e-9);
+}
+
 // Within near_goal x size of the goal the turn is scaled by distance / (near_goal x size):
 // 1 m from the goal with a 0.5 m body and near_goal 4, half the turn it would have far away.
 TEST(Liveness, TheTurnShrinksBesideTheGoal) {
