@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <new>
 
+#include "geometry/lane_mask.hpp"
 #include "geometry/minkowski.hpp"
 
 namespace matrvo {
@@ -225,7 +228,8 @@ inline bool sum4_vo_outside(int kl, int kr, int circles, const Circle* mc, const
                             const double* tl, const double* lens, const double* invs, const Vec2& v,
                             double tau, VoNearest& out) {
     // Legs (cone_legs; disc_legs when kl == kr: the same formulas on one circle).
-    if (!(tl[kl] > 0.0) || !(tl[kr] > 0.0)) return false;
+    if (!(tl[kl] > 0.0) || !(tl[kr] > 0.0)) [[unlikely]]
+        return false;
     const Circle& l = mc[kl];
     const Circle& r = mc[kr];
     const double lx = l.c.x(), ly = l.c.y(), rx = r.c.x(), ry = r.c.y();
@@ -233,7 +237,8 @@ inline bool sum4_vo_outside(int kl, int kr, int circles, const Circle* mc, const
     const double il = invs[kl], ir = invs[kr];
     const double ldx = (left_len * lx - l.r * ly) * il, ldy = (left_len * ly + l.r * lx) * il;
     const double rdx = (right_len * rx + r.r * ry) * ir, rdy = (right_len * ry - r.r * rx) * ir;
-    if (!(rdx * ldy - rdy * ldx > 0.0)) return false;
+    if (!(rdx * ldy - rdy * ldx > 0.0)) [[unlikely]]
+        return false;
     // nearest_on_cone in M's scale: p = v tau.
     const double px = v.x() * tau, py = v.y() * tau;
     double bd2 = std::numeric_limits<double>::infinity(), bqx = 0.0, bqy = 0.0, bnx = 1.0,
@@ -251,8 +256,8 @@ inline bool sum4_vo_outside(int kl, int kr, int circles, const Circle* mc, const
     const bool beyond = (ldx * py - ldy * px > 0.0 && pl >= left_len) ||
                         (px * rdy - py * rdx > 0.0 && pr >= right_len);
     if (!beyond) {
-        for (int j = 0; j < circles; ++j) {
-            const int k = (kl + j) & 3;
+        // Circle k's arc point, where the direction from its centre to p is one of its normals.
+        const auto arc = [&](int k) {
             const Circle& c = mc[k];
             const double cx = c.c.x(), cy = c.c.y();
             const double dx = px - cx, dy = py - cy;
@@ -265,20 +270,33 @@ inline bool sum4_vo_outside(int kl, int kr, int circles, const Circle* mc, const
                     if (cx * ux + cy * uy + c.r < 0.0) take(cx + c.r * ux, cy + c.r * uy, ux, uy);
                 }
             }
-            if (j + 1 == circles) break;
-            // Tangent segment k, from circle k to the next.
+        };
+        // Tangent segment k, from circle k to the next: the foot of p on it.
+        const auto segment = [&](int k) {
+            const Circle& c = mc[k];
             const double nx = mn[k].x(), ny = mn[k].y();
             const Circle& c2 = mc[(k + 1) & 3];
-            const double ax = cx + c.r * nx, ay = cy + c.r * ny;
+            const double ax = c.c.x() + c.r * nx, ay = c.c.y() + c.r * ny;
             const double abx = c2.c.x() + c2.r * nx - ax, aby = c2.c.y() + c2.r * ny - ay;
             const double ab2 = abx * abx + aby * aby;
             double t = 0.0;
             if (ab2 > 0.0) {
                 t = ((px - ax) * abx + (py - ay) * aby) / ab2;
-                t = t < 0.0 ? 0.0 : (1.0 < t ? 1.0 : t);  // std::clamp(t, 0.0, 1.0)
+                // std::clamp(t, 0.0, 1.0) as two selects (the same value, NaN included), which
+                // compile to maxsd and minsd rather than branches on the foot's position.
+                const double lo = t < 0.0 ? 0.0 : t;
+                t = 1.0 < lo ? 1.0 : lo;
             }
             take(ax + t * abx, ay + t * aby, nx, ny);
+        };
+        // Arc, segment, arc, ..., arc: the candidates in the order of the general loop, with one
+        // loop test per segment instead of a second exit test per circle.
+        int k = kl;
+        for (int j = 1; j < circles; ++j, k = (k + 1) & 3) {
+            arc(k);
+            segment(k);
         }
+        arc(k);
     }
     out.u = Vec2(bqx / tau - v.x(), bqy / tau - v.y());
     out.normal = Vec2(bnx, bny);
@@ -309,12 +327,11 @@ bool tuple_sum_vo_outside(const Circle* mc, const Vec2* mn, const Vec2& v, doubl
                                y01 * Eigen::Array2d(mn[0].y(), mn[1].y()) + r01,
                          h23 = x23 * Eigen::Array2d(mn[2].x(), mn[3].x()) +
                                y23 * Eigen::Array2d(mn[2].y(), mn[3].y()) + r23;
-    const unsigned mask = unsigned(h01(0) < 0.0) | unsigned(h01(1) < 0.0) << 1 |
-                          unsigned(h23(0) < 0.0) << 2 | unsigned(h23(1) < 0.0) << 3;
+    const unsigned mask = lanes_negative(h01) | lanes_negative(h23) << 2;
     // One run of seen segments (cone_legs<4>: the left leg touches its first circle, the right
     // leg the one after its last segment; the front face has the run's circles).
     int kl = kRun4[mask].first, kr = kRun4[mask].after, circles = kRun4[mask].circles;
-    if (circles == 0) {
+    if (circles == 0) [[unlikely]] {
         if (mask != 0 && mask != 15) return false;  // two runs: the collision case
         // No segment seen: the front is the one arc whose normal interval holds the direction
         // to the origin; every segment seen: the circle whose interval exceeds a half-turn, all
@@ -372,7 +389,11 @@ VoNearest tuple_hull_pair_vo(const TupleHull& a, const TupleHull& b, const Vec2&
                              double dt) {
     // The fused kernel (the header): it answers what the path below answers, bit for bit.
     if (a.size() == 2 && b.size() == 2) {
-        Circle mc[4];
+        // Every circle is written by the merge before it is read: raw storage rather than four
+        // circles zeroed by their default initialisers, stores the merge would overwrite (C++20
+        // creates the Circle objects, an implicit-lifetime type, in the byte array).
+        alignas(Circle) std::byte storage[sizeof(Circle) * 4];
+        Circle* const mc = std::launder(reinterpret_cast<Circle*>(storage));
         Vec2 mn[4];
         if (tuple_hull_difference_apart(b, a, mc, mn)) {
             VoNearest r;
