@@ -35,7 +35,7 @@ struct CShape {
     Polygon outline;
     double mass = 0.0;
     Circle disc;  // minimum enclosing disc, local frame
-    double reach() const { return disc.r + disc.c.norm(); }
+    double reach() const { return reach_from_origin(disc); }
     double diameter() const { return 2.0 * disc.r; }
 };
 
@@ -268,8 +268,7 @@ class Builder {
         return g;
     }
     double box_side(const std::vector<std::string>& shapes, int count) const {
-        double r = 0.0;
-        for (const std::string& n : shapes) r = std::max(r, shape(n).reach());
+        const double r = max_reach(shapes);
         return std::max(2.0 * r + 0.5,
                         std::sqrt(static_cast<double>(count)) * (2.0 * r + 0.1) * 1.7);
     }

@@ -38,7 +38,7 @@ struct ShapeModel {
 
     // m, how far the body reaches from its local origin: the enclosing disc's radius plus the
     // disc centre's offset from the origin (the radius of a disc about the origin holding it).
-    double reach() const { return disc.r + disc.c.norm(); }
+    double reach() const { return reach_from_origin(disc); }
 };
 
 }  // namespace matrvo

@@ -15,6 +15,12 @@ struct Circle {
     double r = 0.0;
 };
 
+// The radius of the smallest disc about the origin that holds d: how far a body inside d
+// reaches from its local origin.
+inline double reach_from_origin(const Circle& d) {
+    return d.r + d.c.norm();
+}
+
 // A filled ellipse: semi-axes a >= b, the a-axis at `angle` from +x.
 struct Ellipse {
     Vec2 c = Vec2::Zero();
