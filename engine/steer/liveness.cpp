@@ -104,11 +104,8 @@ void LivenessLayer::update(const LivenessParams& p, std::span<const AgentInput> 
         // Beside its goal an agent that has never reached it does not back away (it would leave
         // the goal it is closing in on); one that has been at this goal and was pushed off does,
         // with the reversal scaled down like the turn.
-        if (in.at_goal) {
-            m.arrived = true;
-            m.arrived_at = in.goal;
-        }
-        const bool returning = m.arrived && m.arrived_at == in.goal;
+        if (in.at_goal) m.arrived_at = in.goal;
+        const bool returning = m.arrived_at && *m.arrived_at == in.goal;
         if (m.stuck > p.window && (in.remaining >= near || returning)) st.turn = std::numbers::pi;
         if (m.stuck > 2.0 * p.window) m.stuck = 0.0;
         if (in.remaining < near) st.turn *= in.remaining / near;

@@ -31,6 +31,7 @@
 //     scaled down like the turn.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -77,9 +78,8 @@ class LivenessLayer {
         std::array<Vec2, kSamples> samples{};
         int count = 0, next = 0;
         double since_sample = 0.0;
-        double stuck = 0.0;    // s pinned at the full turn, then backing away (see above)
-        bool arrived = false;  // has been at a goal since the slot was (re)used: arrived_at
-        Vec2 arrived_at = Vec2::Zero();
+        double stuck = 0.0;              // s pinned at the full turn, then backing away (see above)
+        std::optional<Vec2> arrived_at;  // the goal it last stood at since the slot was (re)used
         LivenessStatus status;
     };
     std::vector<Memory> memory_;
