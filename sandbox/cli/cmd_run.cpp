@@ -122,9 +122,18 @@ int run(const RunArgs& a) {
                   << st.exact_collision_ticks
                   << " pair-ticks (agent-obstacle pair-ticks: " << st.obstacle_collision_ticks
                   << ")\n";
-        for (const auto& [pr, c] : st.exact_collision_pairs)
+        // The first pairs (by agent index); --json lists every one.
+        constexpr std::size_t kListed = 20;
+        std::size_t listed = 0;
+        for (const auto& [pr, c] : st.exact_collision_pairs) {
+            if (listed++ == kListed) break;
             std::cout << "  agents " << pr.first << " and " << pr.second << ": from "
-                      << c.first_tick * sc.scenario.time_step << " s, " << c.ticks << " ticks\n";
+                      << c.first_tick * sc.scenario.time_step << " s, " << c.ticks
+                      << (c.ticks == 1 ? " tick\n" : " ticks\n");
+        }
+        if (st.exact_collision_pairs.size() > kListed)
+            std::cout << "  ... and " << st.exact_collision_pairs.size() - kListed
+                      << " more pairs (--json lists them all)\n";
         std::cout << "box2d skin contacts: " << st.skin_contact_ticks
                   << " fixture-pair-ticks (gap < 2 cm; not collisions)\n"
                   << "step time:         mean " << mean_ms << " ms, max " << st.max_step_ms

@@ -89,6 +89,34 @@ TEST(CmdRun, TwoRodsArriveWhenComputedByHand) {
     EXPECT_EQ(j["exact_collision_pairs"], 0);
 }
 
+// The text report lists the colliding pairs, the first 20 by agent index, then how many more:
+// 25 pairs of pedestrians walking head-on 3 m apart with no neighbour seen, every pair collides
+// and no other (the rows are 3 m apart), so 20 lines and "... and 5 more pairs".
+TEST(CmdRun, TextListsTheFirstTwentyCollidingPairsThenHowManyMore) {
+    const fs::path scene = tmp_dir() / "head_on_rows.json";
+    nlohmann::json agents = nlohmann::json::array();
+    for (int i = 0; i < 25; ++i)
+        agents.push_back({{"shape", "pedestrian"}, {"position", {0, 3 * i}}, {"goal", {6, 3 * i}}});
+    for (int i = 0; i < 25; ++i)
+        agents.push_back({{"shape", "pedestrian"},
+                          {"position", {6, 3 * i}},
+                          {"goal", {0, 3 * i}},
+                          {"heading", 3.14159}});
+    std::ofstream(scene) << nlohmann::json{
+        {"name", "rows"},
+        {"duration", 8},
+        {"params", {{"max_neighbours", 0}}},
+        {"agents", agents}}.dump();
+    const Result r = sandbox("run '" + scene.string() + "'");
+    ASSERT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("exact collisions:  25 pairs"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  agents 0 and 25: from "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  agents 19 and 44: from "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("  agents 20 and 45: from "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  ... and 5 more pairs (--json lists them all)"), std::string::npos)
+        << r.out;
+}
+
 // A scenario that names no shapes_dir and has no shapes beside it takes its shapes from the
 // shipped library, which $MATRVO_ASSETS_DIR replaces (the editor and every command alike).
 TEST(CmdRun, ShapesComeFromMatrvoAssetsDirWhenItIsSet) {
