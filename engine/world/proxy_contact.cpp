@@ -1,5 +1,6 @@
 #include "world/proxy_contact.hpp"
 #include "geometry/angles.hpp"
+#include "geometry/segment_distance.hpp"
 
 #include <algorithm>
 #include <array>
@@ -78,12 +79,6 @@ double ellipse_min_support(const Ellipse& a, const Ellipse& b, const Vec2& d) {
     return best;
 }
 
-double point_segment_distance(const Vec2& p, const Vec2& d) {  // distance from p to [0, d]
-    const double dd = d.squaredNorm();
-    const double t = dd > 0.0 ? std::clamp(p.dot(d) / dd, 0.0, 1.0) : 0.0;
-    return (p - t * d).norm();
-}
-
 // Circles of the Minkowski difference of tuple ta of a and tuple tb of b, optionally swept.
 int tuple_pair_circles(const PlacedCtmat& a, const TupleIndex& ta, const PlacedCtmat& b,
                        const TupleIndex& tb, const Vec2* d, std::array<Circle, 8>& out) {
@@ -128,7 +123,7 @@ double circle_hull_min_support(std::span<const Circle> circles) {
 
 bool discs_collide_within(const Circle& a, const Vec2& va, const Circle& b, const Vec2& vb,
                           double tau) {
-    return point_segment_distance(b.c - a.c, (va - vb) * tau) <= a.r + b.r;
+    return point_segment_distance(b.c - a.c, Vec2::Zero(), (va - vb) * tau) <= a.r + b.r;
 }
 
 bool discs_overlap(const Circle& a, const Circle& b) {
