@@ -50,12 +50,6 @@ void agent_lines(const LineRules& rules, const ConstraintFrame& f, std::uint32_t
     }
 }
 
-std::size_t step_lines(const LineRules& rules, const ConstraintFrame& f, StepFrame& frame,
-                       std::uint32_t a, LineScratch& w) {
-    frame.choose_neighbours(a, rules.neighbour_dist, w.neighbours);
-    return chosen_step_lines(rules, f, frame, a, w, nullptr);
-}
-
 std::size_t chosen_step_lines(const LineRules& rules, const ConstraintFrame& f,
                               const StepFrame& frame, std::uint32_t a, LineScratch& w,
                               const PairVos* pairs) {

@@ -42,13 +42,10 @@ void agent_lines(const LineRules& rules, const ConstraintFrame& f, std::uint32_t
                  std::vector<HalfPlane>& out);
 
 // The lines of agent a this step into w.lines: obstacle lines first (hard in the LP fallback),
-// then agent lines nearest neighbour first. Chooses a's neighbours in `frame` (of which f is the
-// view). Returns the number of obstacle lines.
-std::size_t step_lines(const LineRules& rules, const ConstraintFrame& f, StepFrame& frame,
-                       std::uint32_t a, LineScratch& w);
-
-// The same for neighbours already chosen in `frame`; with `pairs` (laid out and computed for this
-// step: pair_vos.hpp) the agent lines are read from the shared pair VOs, the same lines.
+// then agent lines nearest neighbour first, against the neighbours every agent has chosen in
+// `frame` (of which f is the view; the shares ask the partners' lists: pair_share). With `pairs`
+// (laid out and computed for this step: pair_vos.hpp) the agent lines are read from the shared
+// pair VOs, the same lines. Returns the number of obstacle lines.
 std::size_t chosen_step_lines(const LineRules& rules, const ConstraintFrame& f,
                               const StepFrame& frame, std::uint32_t a, LineScratch& w,
                               const PairVos* pairs);

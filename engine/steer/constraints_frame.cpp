@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/held_bytes.hpp"
+#include "geometry/segment_distance.hpp"
 
 #include "steer/velocity_obstacle.hpp"
 
@@ -84,10 +86,39 @@ void StepFrame::build_grid() {
 }
 
 void StepFrame::choose_neighbours(std::uint32_t a, double range, std::vector<Neighbour>& out) {
-    out.resize(max_neighbours);
+    if (thull.empty()) {  // no tuple bounds: the nearest by bounding disc
+        out.resize(max_neighbours);
+        const std::size_t found = grid.query(a, range, out);
+        neigh_count[a] = static_cast<std::uint32_t>(found);
+        for (std::size_t j = 0; j < found; ++j) neigh[a * max_neighbours + j] = out[j].index;
+        return;
+    }
+    // Twice as many candidates by bounding disc, then the nearest by tuple_gap: beside a long
+    // body every agent level with its middle is nearer by the one bounding disc than an agent
+    // touching its corner, which must not be left out.
+    out.resize(2 * max_neighbours);
     const std::size_t found = grid.query(a, range, out);
-    neigh_count[a] = static_cast<std::uint32_t>(found);
-    for (std::size_t j = 0; j < found; ++j) neigh[a * max_neighbours + j] = out[j].index;
+    for (std::size_t j = 0; j < found; ++j) out[j].gap = tuple_gap(a, out[j].index);
+    // Insertion sort (stable: ties keep the disc order; no buffer, unlike std::stable_sort).
+    for (std::size_t j = 1; j < found; ++j)
+        for (std::size_t k = j; k > 0 && out[k].gap < out[k - 1].gap; --k)
+            std::swap(out[k], out[k - 1]);
+    const std::size_t kept = std::min(found, max_neighbours);
+    neigh_count[a] = static_cast<std::uint32_t>(kept);
+    for (std::size_t j = 0; j < kept; ++j) neigh[a * max_neighbours + j] = out[j].index;
+}
+
+double StepFrame::tuple_gap(std::uint32_t a, std::uint32_t b) const {
+    // Each tuple lies in the capsule round the segment between its circles' centres with the
+    // larger radius: the gap between capsules bounds the tuples' gap from below. (Skipping the
+    // pairs whose grown bounding discs are no nearer than the least gap so far gave the same
+    // gaps and no measurable gain: docs/performance.md.)
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = tuple_begin[a]; i < tuple_begin[a + 1]; ++i)
+        for (std::size_t j = tuple_begin[b]; j < tuple_begin[b + 1]; ++j)
+            gap = std::min(gap, segment_segment_distance(t0[i].c, t1[i].c, t0[j].c, t1[j].c) -
+                                    std::max(t0[i].r, t1[i].r) - std::max(t0[j].r, t1[j].r));
+    return gap;
 }
 
 ConstraintFrame StepFrame::view(std::span<const ShapeKind> kinds,
@@ -110,6 +141,9 @@ ConstraintFrame StepFrame::view(std::span<const ShapeKind> kinds,
     f.t1 = t1;
     f.tbound = tbound;
     f.thull = thull;
+    f.neigh = neigh;
+    f.neigh_count = neigh_count;
+    f.max_neighbours = max_neighbours;
     f.kinds = kinds;
     f.ervo = ervo;
     f.edges = edges;

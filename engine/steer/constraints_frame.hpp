@@ -38,8 +38,27 @@ struct ConstraintFrame {
     // ERVO: table for kinds (ka, kb) at ervo[ka * kinds.size() + kb].
     std::span<const std::unique_ptr<ErvoTable>> ervo;
     std::span<const ObstacleEdge> edges;
+    // The neighbours every agent chose this step: agent i's at neigh[i * max_neighbours], count
+    // neigh_count[i] (empty: not chosen, every pair counts as mutual).
+    std::span<const std::uint32_t> neigh, neigh_count;
+    std::size_t max_neighbours = 0;
     double tau = 3.0, tau_obstacle = 1.5, dt = 0.1;
 };
+
+// Whether b keeps a among the neighbours it chose this step (true when the frame has none).
+inline bool keeps(const ConstraintFrame& f, std::uint32_t b, std::uint32_t a) {
+    if (f.neigh_count.empty()) return true;
+    const std::uint32_t* near = f.neigh.data() + b * f.max_neighbours;
+    for (std::uint32_t k = 0; k < f.neigh_count[b]; ++k)
+        if (near[k] == a) return true;
+    return false;
+}
+
+// a's share of avoiding b: the responsibility split when b keeps a among its neighbours; all of
+// it when b does not, since b then builds no line against a and does not take its part.
+inline double pair_share(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
+    return keeps(f, b, a) ? responsibility_share(f.responsibility[a], f.responsibility[b]) : 1.0;
+}
 
 // The owned per-step data behind a ConstraintFrame: the live agents in dense order (the caller's
 // slot order) with every representation moved into the world frame, the neighbours each agent
@@ -88,10 +107,15 @@ struct StepFrame {
     void place(std::size_t i, const ShapeKind& k, const AgentState& s);
     // The neighbour grid over the placed agents' bounds; after every place.
     void build_grid();
-    // Up to max_neighbours nearest agents of a (gap < range), kept as a's neighbours of this step.
-    // `out` is working memory, left holding them with their gaps. Writes only a's entries, so
-    // workers may choose for different agents at once.
+    // Up to max_neighbours agents near a (bounding-disc gap < range), kept as a's neighbours of
+    // this step: the nearest by bounding disc; with tuple bounds (lay_out's tuple_proxies) the
+    // nearest by tuple_gap among twice as many nearest by bounding disc. `out` is working memory,
+    // left holding the candidates with their gaps. Writes only a's entries, so workers may choose
+    // for different agents at once.
     void choose_neighbours(std::uint32_t a, double range, std::vector<Neighbour>& out);
+    // The least gap between a tuple of a and one of b, each taken as the capsule round its two
+    // centres with its larger radius (m; a lower bound of the tuples' gap; negative: overlap).
+    double tuple_gap(std::uint32_t a, std::uint32_t b) const;
     std::span<const std::uint32_t> neighbours(std::uint32_t a) const {
         return {neigh.data() + a * max_neighbours, neigh_count[a]};
     }
@@ -125,11 +149,10 @@ inline VoNearest exact_tuple_pair_vo(const ConstraintFrame& f, std::uint32_t i, 
 }
 
 // The velocity-obstacle query of agent a against neighbour b: current velocities, the agents'
-// horizon, the time step for the collision case, and a's share of the avoidance effort.
-// Inline, as max_relative_speed: both run once per neighbour pair.
+// horizon, the time step for the collision case, and a's share of the avoidance effort
+// (pair_share). Inline, as max_relative_speed: both run once per neighbour pair.
 inline VoQuery agent_vo_query(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
-    return VoQuery{f.vel[a], f.vel[b], f.tau, f.dt,
-                   responsibility_share(f.responsibility[a], f.responsibility[b])};
+    return VoQuery{f.vel[a], f.vel[b], f.tau, f.dt, pair_share(f, a, b)};
 }
 
 // Agent lines of a against neighbour b, appended to `out`, one builder per representation.

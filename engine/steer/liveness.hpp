@@ -112,16 +112,22 @@ Vec2 sidestep(std::span<const HalfPlane> lines, std::size_t n_obst, double max_s
 // SimParams::horizon_backoff: while infeasible, halve the agents' horizon (never below dt) and
 // solve again, at most `backoff` times; the obstacle lines ([0, n_obst)) and their horizon are
 // kept. rebuild(tau) must cut `lines` back to n_obst and append the agent lines at horizon tau.
-// When every shorter horizon is infeasible too, the answer is the least-penetration point of the
-// shortest one.
+// From the second halving on, the preference shrinks with the horizon, pref * min(1, 2 tau' /
+// tau), and `pref` is left holding the one of the last solve: an agent that can keep clear only
+// over a quarter of its horizon also slows, rather than running on at full speed until no
+// horizon has an answer (docs/liveness_layer.md). When every shorter horizon is infeasible too,
+// the answer is the least-penetration point of the shortest one.
 template <class RebuildAgentLines>
 Vec2 solve_with_shorter_horizons(int backoff, double tau, double dt, Vec2 v,
                                  std::vector<HalfPlane>& lines, std::size_t n_obst,
-                                 double max_speed, const Vec2& pref, LpScratch& lp,
+                                 double max_speed, Vec2& pref, LpScratch& lp,
                                  RebuildAgentLines&& rebuild) {
+    const double tau0 = tau;
+    const Vec2 pref0 = pref;
     for (int h = 0; h < backoff && !lp.feasible && tau > dt; ++h) {
         tau = std::max(dt, 0.5 * tau);
         rebuild(tau);
+        pref = std::min(1.0, 2.0 * tau / tau0) * pref0;
         v = solve_velocity(lines, n_obst, max_speed, pref, lp);
     }
     return v;

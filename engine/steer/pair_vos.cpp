@@ -29,9 +29,7 @@ void PairVos::link(const StepFrame& frame, std::uint32_t a) {
     for (std::size_t k = 0; k < near.size(); ++k) {
         const std::uint32_t b = near[k];
         const std::size_t s = a * max_neighbours_ + k;
-        // Only a pair with a smaller neighbour can belong to the neighbour (owns()), so only then
-        // is b's list searched for a.
-        mirror_[s] = b < a ? neighbour_slot(frame, b, a) : -1;
+        mirror_[s] = neighbour_slot(frame, b, a);
         if (!owns(a, b, k)) continue;
         first_[s] = count;
         count += static_cast<std::uint32_t>(ta * (frame.tuple_begin[b + 1] - frame.tuple_begin[b]));
@@ -91,7 +89,10 @@ void PairVos::agent_lines(const ConstraintFrame& f, const StepFrame& frame, std:
             own ? a * max_neighbours_ + k
                 : b * max_neighbours_ + static_cast<std::size_t>(mirror_[a * max_neighbours_ + k]);
         if (!meet_[slot]) continue;
-        const double share = responsibility_share(f.responsibility[a], f.responsibility[b]);
+        // pair_share, from the slot link found.
+        const double share = mirror_[a * max_neighbours_ + k] < 0
+                                 ? 1.0
+                                 : responsibility_share(f.responsibility[a], f.responsibility[b]);
         const std::size_t tb = tuples(f, b);
         if (own) {
             const Entry* e = entries_of(a, k);

@@ -76,9 +76,9 @@ class PairVos {
     }
 
     std::size_t max_neighbours_ = 0;
-    // Per agent and neighbour slot: the slot of the agent in a smaller neighbour's list (-1 when
-    // it is not there, and for every larger neighbour), and the first of the pair's entries
-    // relative to the agent's base (owned pairs).
+    // Per agent and neighbour slot: the slot of the agent in the neighbour's list (-1 when it is
+    // not there: the agent then takes the whole share, pair_share), and the first of the pair's
+    // entries relative to the agent's base (owned pairs).
     std::vector<int> mirror_;
     std::vector<std::uint32_t> first_;
     // Per owned slot: the pair passed the agent-level skip test (can_meet), decided once in

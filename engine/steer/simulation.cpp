@@ -192,25 +192,26 @@ struct Simulation::Impl {
     void solve_agent(const LineRules& r, const ConstraintFrame& f, std::uint32_t a, bool shared,
                      WorkerScratch& w) {
         std::vector<HalfPlane>& lines = w.line.lines;
-        // With the shared pair VOs the neighbours were chosen in a pass before; else here.
-        const std::size_t n_obst = shared ? chosen_step_lines(r, f, frame, a, w.line, &pairs)
-                                          : step_lines(r, f, frame, a, w.line);
+        // The neighbours were chosen in a pass before (compute).
+        const std::size_t n_obst =
+            chosen_step_lines(r, f, frame, a, w.line, shared ? &pairs : nullptr);
         const std::span<const std::uint32_t> near = frame.neighbours(a);
         const double vmax = frame.max_speed[a];
         const Vec2& pref = frame.pref[a];
+        Vec2 want = pref;  // the preference of the last solve (the back-off may slow it)
         Vec2 v = solve_velocity(lines, n_obst, vmax, pref, w.lp);
         if (!w.lp.feasible && params.horizon_backoff > 0) {
             ++w.shortened;
             ConstraintFrame g = f;  // the obstacle horizon and lines are kept
             v = solve_with_shorter_horizons(params.horizon_backoff, f.tau, f.dt, v, lines, n_obst,
-                                            vmax, pref, w.lp, [&](double tau) {
+                                            vmax, want, w.lp, [&](double tau) {
                                                 g.tau = tau;
                                                 lines.resize(n_obst);
                                                 agent_lines(r, g, a, near, w.line.cs, lines);
                                             });
         }
         if (params.sidestep)
-            v = sidestep(lines, n_obst, vmax, pref, v, frame.bound[a].c,
+            v = sidestep(lines, n_obst, vmax, want, v, frame.bound[a].c,
                          near.empty() ? nullptr : &frame.bound[near[0]].c, w.lp);
         frame.new_vel[a] = v;
         frame.new_heading[a] = heading_after(f, a, agents[frame.slot[a]].def, pref, near,
@@ -237,17 +238,18 @@ struct Simulation::Impl {
         // Per-worker counters, summed after the join (no shared writes in the loop).
         for (WorkerScratch& w : scratch)
             w.neighbour_count = w.line_count = w.shortened = w.infeasible = 0;
-        // matrvo, matrvo-pre: the neighbours first, then every pair's VO once for both agents, then
-        // each agent's program (pair_vos.hpp); each pass writes only its own agents' entries. The
-        // other methods choose the neighbours and build the lines agent by agent, in one pass.
+        // The neighbours first, all of them, so that each pair's share can ask whether the other
+        // agent keeps it (pair_share); matrvo, matrvo-pre: then every pair's VO once for both
+        // agents (pair_vos.hpp); then each agent's program. Each pass writes only its own agents'
+        // entries.
+        pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
+            WorkerScratch& w = scratch[wi];
+            for (std::size_t i = begin; i < end; ++i)
+                frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
+                                        w.line.neighbours);
+        });
         const bool shared = PairVos::shares(r.method);
         if (shared) {
-            pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t wi) {
-                WorkerScratch& w = scratch[wi];
-                for (std::size_t i = begin; i < end; ++i)
-                    frame.choose_neighbours(static_cast<std::uint32_t>(i), r.neighbour_dist,
-                                            w.line.neighbours);
-            });
             pairs.start(frame);
             pool->parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end, std::size_t) {
                 for (std::size_t i = begin; i < end; ++i)
@@ -305,8 +307,11 @@ struct Simulation::Impl {
         const auto it =
             std::lower_bound(own_frame.slot.begin(), own_frame.slot.end(), agents.slot_of(id));
         LineScratch w;
-        step_lines(rules(*t), f, own_frame, static_cast<std::uint32_t>(it - own_frame.slot.begin()),
-                   w);
+        const LineRules r = rules(*t);
+        for (std::uint32_t i = 0; i < own_frame.size(); ++i)
+            own_frame.choose_neighbours(i, r.neighbour_dist, w.neighbours);
+        chosen_step_lines(r, f, own_frame, static_cast<std::uint32_t>(it - own_frame.slot.begin()),
+                          w, nullptr);
         return w.lines;
     }
 };

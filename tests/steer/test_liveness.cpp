@@ -456,6 +456,40 @@ TEST(Liveness, PushedBackItTakesTheSmallerShare) {
     EXPECT_EQ(layer.status(0).weight, 1.0);
 }
 
+// The horizon back-off (solve_with_shorter_horizons): the preference is kept at the first halving
+// and shrinks with the horizon after it, pref * min(1, 2 tau' / tau). Lines that contradict
+// (v.x >= 1 and v.x <= -1) above a horizon and vanish at or below it: the answer is the scaled
+// preference where the program first becomes feasible, computed by hand.
+TEST(Liveness, AShorterHorizonSlowsThePreference) {
+    const double tau = 3.0, dt = 0.1;
+    const Vec2 pref0(2.0, 0.0);
+    struct Case {
+        double free_below;  // the lines vanish for horizons <= this
+        double scale;       // min(1, 2 tau' / tau) at the first feasible tau'
+    };
+    for (const Case c : {Case{1.5, 1.0}, Case{0.75, 0.5}, Case{0.375, 0.25}}) {
+        const auto rebuild = [&](double t, std::vector<HalfPlane>& lines) {
+            lines.clear();
+            if (t > c.free_below + 1e-12) {
+                lines.push_back({Vec2(1, 0), Vec2(0, -1)});  // v.x >= 1
+                lines.push_back({Vec2(-1, 0), Vec2(0, 1)});  // v.x <= -1
+            }
+        };
+        std::vector<HalfPlane> lines;
+        rebuild(tau, lines);
+        LpScratch lp;
+        Vec2 pref = pref0;
+        Vec2 v = solve_velocity(lines, 0, 3.0, pref, lp);
+        ASSERT_FALSE(lp.feasible);
+        v = solve_with_shorter_horizons(3, tau, dt, v, lines, 0, 3.0, pref, lp,
+                                        [&](double t) { rebuild(t, lines); });
+        EXPECT_TRUE(lp.feasible) << "free below " << c.free_below;
+        EXPECT_NEAR(v.x(), c.scale * pref0.x(), 1e-12) << "free below " << c.free_below;
+        EXPECT_NEAR(v.y(), 0.0, 1e-12);
+        EXPECT_EQ(pref, c.scale * pref0);  // the caller's sidestep works from the same preference
+    }
+}
+
 TEST(Liveness, InvalidParametersThrow) {
     SimParams p;
     p.liveness.window = 0.0;

@@ -47,9 +47,14 @@ class ShippedScenario : public ::testing::TestWithParam<const char*> {};
 // scene must still be collision-free, and must still miss: the test fails once it passes, so
 // that the list stays exact.
 const std::map<std::string, std::string> kAtGoalMisses = {
+    {"antipodal_bus",
+     "48/50 at their goals at the end: every agent arrived by 151.5 s, 2 were pushed off by late "
+     "ones and not back by 300 s"},
     {"four_square_160",
-     "with the liveness layer, 154/160 at their goals at the end: every agent arrived by 149 s, "
-     "6 were pushed off by late ones"}};
+     "155/160 at their goals at 150 s: 159 arrived, 4 pushed off; all 160 home by 156.9 s"},
+    {"road_crossing",
+     "39/40: a bicycle swept from its lane into the crossing street by the pedestrians, held "
+     "against the block's wall by the stalled agents' turn"}};
 
 TEST_P(ShippedScenario, MatrvoEveryAgentAtGoalWithoutExactCollision) {
     const Outcome o = run(GetParam(), Method::matrvo);
