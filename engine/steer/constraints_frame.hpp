@@ -45,19 +45,28 @@ struct ConstraintFrame {
     double tau = 3.0, tau_obstacle = 1.5, dt = 0.1;
 };
 
-// Whether b keeps a among the neighbours it chose this step (true when the frame has none).
-inline bool keeps(const ConstraintFrame& f, std::uint32_t b, std::uint32_t a) {
-    if (f.neigh_count.empty()) return true;
-    const std::uint32_t* near = f.neigh.data() + b * f.max_neighbours;
-    for (std::uint32_t k = 0; k < f.neigh_count[b]; ++k)
-        if (near[k] == a) return true;
-    return false;
+// The slot of agent a in the neighbour list `near`, or -1: the one search behind keeps() and
+// PairVos's partner lookup. Inline: it runs once per neighbour pair.
+inline int slot_in(std::span<const std::uint32_t> near, std::uint32_t a) {
+    for (std::size_t k = 0; k < near.size(); ++k)
+        if (near[k] == a) return static_cast<int>(k);
+    return -1;
 }
 
-// a's share of avoiding b: the responsibility split when b keeps a among its neighbours; all of
-// it when b does not, since b then builds no line against a and does not take its part.
+// Whether b keeps a among the neighbours it chose this step (true when the frame has none).
+inline bool keeps(const ConstraintFrame& f, std::uint32_t b, std::uint32_t a) {
+    return f.neigh_count.empty() ||
+           slot_in({f.neigh.data() + b * f.max_neighbours, f.neigh_count[b]}, a) >= 0;
+}
+
+// a's share of avoiding b, given whether b keeps a among its neighbours: the responsibility
+// split when it does; all of it when it does not, since b then builds no line against a and does
+// not take its part.
+inline double pair_share(bool partner_keeps, double w_a, double w_b) {
+    return partner_keeps ? responsibility_share(w_a, w_b) : 1.0;
+}
 inline double pair_share(const ConstraintFrame& f, std::uint32_t a, std::uint32_t b) {
-    return keeps(f, b, a) ? responsibility_share(f.responsibility[a], f.responsibility[b]) : 1.0;
+    return pair_share(keeps(f, b, a), f.responsibility[a], f.responsibility[b]);
 }
 
 // The owned per-step data behind a ConstraintFrame: the live agents in dense order (the caller's

@@ -89,10 +89,9 @@ void PairVos::agent_lines(const ConstraintFrame& f, const StepFrame& frame, std:
             own ? a * max_neighbours_ + k
                 : b * max_neighbours_ + static_cast<std::size_t>(mirror_[a * max_neighbours_ + k]);
         if (!meet_[slot]) continue;
-        // pair_share, from the slot link found.
-        const double share = mirror_[a * max_neighbours_ + k] < 0
-                                 ? 1.0
-                                 : responsibility_share(f.responsibility[a], f.responsibility[b]);
+        // pair_share, with the partner's slot that link found.
+        const double share = pair_share(mirror_[a * max_neighbours_ + k] >= 0, f.responsibility[a],
+                                        f.responsibility[b]);
         const std::size_t tb = tuples(f, b);
         if (own) {
             const Entry* e = entries_of(a, k);

@@ -88,13 +88,9 @@ class PairVos {
     std::vector<Entry> entries_;
 };
 
-// The slot of a in b's neighbour list, or -1 (b's list as chosen this step). Inline: it runs
-// once per neighbour pair.
+// The slot of a in b's neighbour list, or -1 (b's list as chosen this step).
 inline int neighbour_slot(const StepFrame& frame, std::uint32_t b, std::uint32_t a) {
-    const std::span<const std::uint32_t> near = frame.neighbours(b);
-    for (std::size_t k = 0; k < near.size(); ++k)
-        if (near[k] == a) return static_cast<int>(k);
-    return -1;
+    return slot_in(frame.neighbours(b), a);
 }
 
 }  // namespace matrvo
